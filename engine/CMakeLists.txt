@@ -1,0 +1,27 @@
+# The frame graph's declaration and compile step: Vulkan headers only, no Vulkan library, so its
+# tests run on a machine without any Vulkan driver.
+add_library(phantom_graph STATIC
+  graph/access.cpp
+  graph/builder.cpp
+  graph/compile.cpp
+  graph/dump.cpp
+  graph/memory_plan.cpp)
+target_include_directories(phantom_graph PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_graph PUBLIC Vulkan::Headers)
+
+# The Vulkan core: instance, device, memory, resources, pipelines, timestamps, debug names.
+add_library(phantom_vk STATIC
+  vk/check.cpp
+  vk/context.cpp
+  vk/debug.cpp
+  vk/memory.cpp
+  vk/pipelines.cpp
+  vk/resources.cpp
+  vk/timestamps.cpp)
+target_include_directories(phantom_vk PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_vk PUBLIC Vulkan::Vulkan glm::glm PRIVATE phantom_shaders)
+
+# Executing compiled graphs on a Vulkan device.
+find_package(Threads REQUIRED)
+add_library(phantom_graph_exec STATIC graph/execute.cpp)
+target_link_libraries(phantom_graph_exec PUBLIC phantom_graph phantom_vk Threads::Threads)

@@ -1,0 +1,70 @@
+#include "engine/graph/builder.h"
+
+#include <stdexcept>
+
+namespace phantom::graph {
+namespace {
+
+ResourceRef addResource(GraphDecl& graph, ResourceDecl decl) {
+    graph.resources.push_back(std::move(decl));
+    return {static_cast<uint32_t>(graph.resources.size() - 1), 0};
+}
+
+}  // namespace
+
+ResourceRef PassBuilder::createImage(std::string name, const ImageDesc& desc) {
+    ResourceDecl decl;
+    decl.name = std::move(name);
+    decl.kind = ResourceKind::Image;
+    decl.image = desc;
+    return addResource(graph_, std::move(decl));
+}
+
+ResourceRef PassBuilder::createBuffer(std::string name, VkDeviceSize size) {
+    ResourceDecl decl;
+    decl.name = std::move(name);
+    decl.kind = ResourceKind::Buffer;
+    decl.buffer.size = size;
+    return addResource(graph_, std::move(decl));
+}
+
+void PassBuilder::read(ResourceRef ref, Access access) {
+    if (accessInfo(access).writes) {
+        throw std::invalid_argument("pass '" + pass_.name + "' reads '" +
+                                    graph_.resources.at(ref.id).name + "' with the writing access " +
+                                    std::string(accessName(access)) + ": use write()");
+    }
+    pass_.uses.push_back({ref.id, ref.version, access, LoadOp::Load, {}});
+}
+
+ResourceRef PassBuilder::write(ResourceRef ref, Access access, LoadOp load, ClearValue clear) {
+    if (!accessInfo(access).writes) {
+        throw std::invalid_argument("pass '" + pass_.name + "' writes '" +
+                                    graph_.resources.at(ref.id).name + "' with the read-only access " +
+                                    std::string(accessName(access)) + ": use read()");
+    }
+    pass_.uses.push_back({ref.id, ref.version, access, load, clear});
+    return {ref.id, ref.version + 1};
+}
+
+ResourceRef GraphBuilder::importImage(std::string name, const ImageDesc& desc,
+                                      const ImportDesc& import) {
+    ResourceDecl decl;
+    decl.name = std::move(name);
+    decl.kind = ResourceKind::Image;
+    decl.image = desc;
+    decl.import = import;
+    return addResource(graph_, std::move(decl));
+}
+
+ResourceRef GraphBuilder::importBuffer(std::string name, VkDeviceSize size,
+                                       const ImportDesc& import) {
+    ResourceDecl decl;
+    decl.name = std::move(name);
+    decl.kind = ResourceKind::Buffer;
+    decl.buffer.size = size;
+    decl.import = import;
+    return addResource(graph_, std::move(decl));
+}
+
+}  // namespace phantom::graph

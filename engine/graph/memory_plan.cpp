@@ -1,0 +1,70 @@
+#include "engine/graph/memory_plan.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace phantom::graph {
+namespace {
+
+VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
+    return alignment <= 1 ? value : (value + alignment - 1) / alignment * alignment;
+}
+
+struct Range {
+    VkDeviceSize begin;
+    VkDeviceSize end;
+};
+
+// The lowest offset >= 0, aligned, where [offset, offset + size) misses every busy range.
+VkDeviceSize lowestFreeOffset(std::vector<Range> busy, VkDeviceSize size, VkDeviceSize alignment) {
+    std::sort(busy.begin(), busy.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });
+    VkDeviceSize offset = 0;
+    for (const Range& range : busy) {
+        if (offset + size <= range.begin) break;
+        offset = std::max(offset, alignUp(range.end, alignment));
+    }
+    return offset;
+}
+
+}  // namespace
+
+bool lifetimesOverlap(const PlacementRequest& a, const PlacementRequest& b) {
+    return a.firstPass <= b.lastPass && b.firstPass <= a.lastPass;
+}
+
+MemoryPlan planMemory(const std::vector<PlacementRequest>& requests) {
+    MemoryPlan plan;
+    plan.placements.resize(requests.size());
+    std::vector<uint32_t> order(requests.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+        return requests[a].requirements.size > requests[b].requirements.size;
+    });
+
+    std::vector<uint32_t> placed;
+    for (uint32_t index : order) {
+        const PlacementRequest& request = requests[index];
+        uint32_t heap = 0;
+        for (; heap < plan.heaps.size(); ++heap) {
+            if (plan.heaps[heap].memoryTypeBits & request.requirements.memoryTypeBits) break;
+        }
+        if (heap == plan.heaps.size()) plan.heaps.push_back({0, request.requirements.memoryTypeBits});
+
+        std::vector<Range> busy;
+        for (uint32_t other : placed) {
+            if (plan.placements[other].heap == heap && lifetimesOverlap(request, requests[other])) {
+                VkDeviceSize begin = plan.placements[other].offset;
+                busy.push_back({begin, begin + requests[other].requirements.size});
+            }
+        }
+        VkDeviceSize offset =
+            lowestFreeOffset(std::move(busy), request.requirements.size, request.requirements.alignment);
+        plan.placements[index] = {heap, offset};
+        plan.heaps[heap].size = std::max(plan.heaps[heap].size, offset + request.requirements.size);
+        plan.heaps[heap].memoryTypeBits &= request.requirements.memoryTypeBits;
+        placed.push_back(index);
+    }
+    return plan;
+}
+
+}  // namespace phantom::graph

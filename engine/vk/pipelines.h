@@ -1,0 +1,111 @@
+// Pipelines from embedded SPIR-V, for dynamic rendering (no VkRenderPass objects).
+//
+// Descriptors: every pipeline layout has one set, declared VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_
+// DESCRIPTOR_BIT_KHR, and passes push their bindings while recording. The frame graph resolves
+// resources per frame and per frame slot (transients alias, imports change), so descriptors are
+// only known at record time; pushing them needs no pools, no per-frame set lifetimes, and no
+// update-after-bind. Large static tables (bindless textures) would get a classic set later.
+#pragma once
+
+#include "engine/vk/context.h"
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace phantom::vk {
+
+struct Binding {
+    VkDescriptorType type;
+    VkShaderStageFlags stages;
+};
+
+class PipelineLayout {
+public:
+    PipelineLayout() = default;
+    PipelineLayout(const Context& context, const std::vector<Binding>& bindings, uint32_t pushConstantBytes,
+                   VkShaderStageFlags pushConstantStages, const std::string& name);
+    ~PipelineLayout();
+    PipelineLayout(PipelineLayout&& other) noexcept { *this = std::move(other); }
+    PipelineLayout& operator=(PipelineLayout&& other) noexcept;
+
+    VkPipelineLayout handle() const { return layout_; }
+    VkDescriptorSetLayout setLayout() const { return setLayout_; }
+
+private:
+    void release();
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+};
+
+struct VertexInput {
+    uint32_t stride = 0;
+    std::vector<VkFormat> attributes;  // locations 0.., packed in order
+};
+
+struct GraphicsPipelineDesc {
+    std::string vertexShader;
+    std::string fragmentShader;  // empty: depth/stencil only
+    VertexInput vertexInput;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    bool depthTest = false;
+    bool depthWrite = false;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    bool depthClamp = false;
+    bool stencilTest = false;
+    VkStencilOpState stencilFront{};
+    VkStencilOpState stencilBack{};
+    std::vector<VkFormat> colorFormats;
+    bool colorWrites = true;
+    bool additiveBlend = false;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    VkFormat stencilFormat = VK_FORMAT_UNDEFINED;
+    uint32_t viewMask = 0;
+};
+
+class Pipeline {
+public:
+    Pipeline() = default;
+    Pipeline(const Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc,
+             const std::string& name);
+    Pipeline(const Context& context, const PipelineLayout& layout, const std::string& computeShader,
+             const std::string& name);
+    ~Pipeline();
+    Pipeline(Pipeline&& other) noexcept { *this = std::move(other); }
+    Pipeline& operator=(Pipeline&& other) noexcept;
+
+    VkPipeline handle() const { return pipeline_; }
+
+private:
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+// Push-descriptor writes, collected while recording and pushed in one call.
+class DescriptorPush {
+public:
+    DescriptorPush& image(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
+                          VkSampler sampler = VK_NULL_HANDLE);
+    DescriptorPush& buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                           VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
+    void push(const Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint,
+              const PipelineLayout& layout);
+
+private:
+    std::vector<VkDescriptorImageInfo> images_;
+    std::vector<VkDescriptorBufferInfo> buffers_;
+    struct Pending {
+        uint32_t binding;
+        VkDescriptorType type;
+        bool isImage;
+        size_t index;
+    };
+    std::vector<Pending> pending_;
+};
+
+}  // namespace phantom::vk
