@@ -13,7 +13,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# Vulkan structs are written `VkFoo info{VK_STRUCTURE_TYPE_FOO}`: the remaining members are
+# value-initialised to zero by the language, which -Wmissing-field-initializers would flag.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-missing-field-initializers)
 if(PHANTOM_WERROR)
   add_compile_options(-Werror)
 endif()

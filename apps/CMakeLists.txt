@@ -1,0 +1,13 @@
+add_library(phantom_app_common STATIC
+  common/atomic_file.cpp
+  common/cli.cpp)
+target_include_directories(phantom_app_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk PRIVATE PkgConfig::STB)
+
+add_library(phantom_hmd_lib STATIC
+  phantom-hmd/demo_frame.cpp
+  phantom-hmd/run_stats.cpp)
+target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json)
+
+add_executable(phantom-hmd phantom-hmd/main.cpp)
+target_link_libraries(phantom-hmd PRIVATE phantom_hmd_lib)

@@ -1,3 +1,8 @@
+# One file per pass: what it reads, what it writes, what it records. Vulkan and GLM only.
 add_library(phantom_passes STATIC
-  demo_passes.cpp)
-target_link_libraries(phantom_passes PUBLIC phantom_graph_exec phantom_vk PRIVATE phantom_shaders)
+  camera_linearize.cpp
+  camera_upload.cpp
+  composite.cpp
+  readback.cpp
+  spin_triangle.cpp)
+target_link_libraries(phantom_passes PUBLIC phantom_graph_exec phantom_vk glm::glm)

@@ -30,20 +30,20 @@ ResourceRef PassBuilder::createBuffer(std::string name, VkDeviceSize size) {
 
 void PassBuilder::read(ResourceRef ref, Access access) {
     if (accessInfo(access).writes) {
-        throw std::invalid_argument("pass '" + pass_.name + "' reads '" +
+        throw std::invalid_argument("pass '" + pass().name + "' reads '" +
                                     graph_.resources.at(ref.id).name + "' with the writing access " +
                                     std::string(accessName(access)) + ": use write()");
     }
-    pass_.uses.push_back({ref.id, ref.version, access, LoadOp::Load, {}});
+    pass().uses.push_back({ref.id, ref.version, access, LoadOp::Load, {}});
 }
 
 ResourceRef PassBuilder::write(ResourceRef ref, Access access, LoadOp load, ClearValue clear) {
     if (!accessInfo(access).writes) {
-        throw std::invalid_argument("pass '" + pass_.name + "' writes '" +
+        throw std::invalid_argument("pass '" + pass().name + "' writes '" +
                                     graph_.resources.at(ref.id).name + "' with the read-only access " +
                                     std::string(accessName(access)) + ": use read()");
     }
-    pass_.uses.push_back({ref.id, ref.version, access, load, clear});
+    pass().uses.push_back({ref.id, ref.version, access, load, clear});
     return {ref.id, ref.version + 1};
 }
 

@@ -5,6 +5,7 @@
 #include "engine/graph/desc.h"
 
 #include <string>
+#include <type_traits>
 
 namespace phantom::graph {
 
@@ -15,18 +16,19 @@ struct ResourceRef {
 
 class PassBuilder {
 public:
-    PassBuilder(GraphDecl& graph, PassDecl& pass) : graph_(graph), pass_(pass) {}
+    PassBuilder(GraphDecl& graph, size_t pass) : graph_(graph), pass_(pass) {}
 
     ResourceRef createImage(std::string name, const ImageDesc& desc);
     ResourceRef createBuffer(std::string name, VkDeviceSize size);
     void read(ResourceRef ref, Access access);
     [[nodiscard]] ResourceRef write(ResourceRef ref, Access access, LoadOp load = LoadOp::Load,
                                     ClearValue clear = {});
-    void sideEffect() { pass_.sideEffect = true; }
+    void sideEffect() { graph_.passes[pass_].sideEffect = true; }
 
 private:
+    PassDecl& pass() { return graph_.passes[pass_]; }
     GraphDecl& graph_;
-    PassDecl& pass_;
+    size_t pass_;  // an index: creating resources must not invalidate it
 };
 
 class GraphBuilder {
@@ -37,16 +39,22 @@ public:
     ResourceRef importBuffer(std::string name, VkDeviceSize size, const ImportDesc& import);
     void markOutput(ResourceRef ref) { graph_.resources.at(ref.id).output = true; }
 
+    // `setup` declares the pass's resources and uses through the PassBuilder and returns its record
+    // function (or nothing, for a pass that records no commands of its own).
     template <typename Setup>
-    void addPass(std::string name, QueueClass queue, bool async, Setup&& setup,
-                 std::function<void(PassContext&)> record) {
-        PassDecl& pass = graph_.passes.emplace_back();
-        pass.name = std::move(name);
-        pass.queue = queue;
-        pass.async = async;
-        pass.record = std::move(record);
-        PassBuilder builder(graph_, pass);
-        setup(builder);
+    void addPass(std::string name, QueueClass queue, bool async, Setup&& setup) {
+        graph_.passes.emplace_back();
+        const size_t index = graph_.passes.size() - 1;
+        graph_.passes[index].name = std::move(name);
+        graph_.passes[index].queue = queue;
+        graph_.passes[index].async = async;
+        PassBuilder builder(graph_, index);
+        if constexpr (std::is_void_v<decltype(setup(builder))>) {
+            setup(builder);
+        } else {
+            std::function<void(PassContext&)> record = setup(builder);
+            graph_.passes[index].record = std::move(record);
+        }
     }
 
     uint32_t viewCount() const { return graph_.viewCount; }

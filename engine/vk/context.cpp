@@ -236,6 +236,7 @@ void Context::createDevice() {
     need(has12.hostQueryReset, "hostQueryReset");
     need(has13.synchronization2, "synchronization2");
     need(has13.dynamicRendering, "dynamicRendering");
+    need(has13.maintenance4, "maintenance4");  // SPIR-V 1.6 compute shaders declare LocalSizeId
 
     uint32_t extensionCount = 0;
     vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, nullptr);
@@ -262,6 +263,7 @@ void Context::createDevice() {
     use12.hostQueryReset = VK_TRUE;
     use13.synchronization2 = VK_TRUE;
     use13.dynamicRendering = VK_TRUE;
+    use13.maintenance4 = VK_TRUE;
     use.features.depthClamp = has.features.depthClamp;
     use.features.fillModeNonSolid = has.features.fillModeNonSolid;
 

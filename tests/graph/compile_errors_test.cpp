@@ -152,7 +152,7 @@ TEST(BuilderErrors, ReadWithAWritingAccessIsRefused) {
     import.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     ResourceRef out = graph.importImage("out", {VK_FORMAT_R8G8B8A8_UNORM, 8, 8, 1, false}, import);
     EXPECT_THROW(graph.addPass("p", QueueClass::Graphics, false,
-                               [&](PassBuilder& pass) { pass.read(out, Access::ColorAttachment); }, nullptr),
+                               [&](PassBuilder& pass) { pass.read(out, Access::ColorAttachment); }),
                  std::invalid_argument);
 }
 

@@ -35,14 +35,14 @@ TEST(CompileSchedule, CullsAPassNobodyNeeds) {
     ResourceRef x;
     graph.addPass("shade", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         x = pass.write(pass.createImage("x", rgba8(64)), Access::ColorAttachment, LoadOp::Clear, black());
-    }, nullptr);
+    });
     graph.addPass("compose", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(x, Access::SampledFragment);
         out = pass.write(out, Access::ColorAttachment, LoadOp::DontCare);
-    }, nullptr);
+    });
     graph.addPass("unused", QueueClass::Compute, false, [&](PassBuilder& pass) {
         (void)pass.write(pass.createBuffer("y", 1024), Access::StorageWriteCompute);
-    }, nullptr);
+    });
     graph.markOutput(out);
 
     EXPECT_EQ(compileToText(graph, fakeLavapipe()),
@@ -72,19 +72,19 @@ TEST(CompileSchedule, ReadAfterWriteAndWriteAfterRead) {
     ResourceRef t;
     graph.addPass("draw_t", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         t = pass.write(pass.createImage("t", rgba8(32)), Access::ColorAttachment, LoadOp::Clear, black());
-    }, nullptr);
+    });
     graph.addPass("read_t", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(t, Access::SampledFragment);
         out = pass.write(out, Access::ColorAttachment, LoadOp::DontCare);
-    }, nullptr);
+    });
     // Declared after read_t but overwriting what read_t samples: it must wait for read_t (WAR).
     graph.addPass("redraw_t", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         t = pass.write(t, Access::ColorAttachment);
-    }, nullptr);
+    });
     graph.addPass("read_t_again", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(t, Access::SampledFragment);
         out = pass.write(out, Access::ColorAttachment);
-    }, nullptr);
+    });
     graph.markOutput(out);
 
     EXPECT_EQ(compileToText(graph, fakeLavapipe()),
@@ -123,12 +123,12 @@ GraphBuilder asyncSimulationGraph() {
         field = pass.write(pass.createImage("field", {VK_FORMAT_R16G16B16A16_SFLOAT, 32, 32, 1, false}),
                            Access::StorageWriteCompute);
         vertices = pass.write(pass.createBuffer("vertices", 4096), Access::StorageWriteCompute);
-    }, nullptr);
+    });
     graph.addPass("draw", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(vertices, Access::VertexBuffer);
         pass.read(field, Access::SampledFragment);
         out = pass.write(out, Access::ColorAttachment, LoadOp::Clear, black());
-    }, nullptr);
+    });
     graph.markOutput(out);
     return graph;
 }
@@ -188,14 +188,14 @@ TEST(CompileSchedule, DepthReadOnlyWithStencilWrite) {
     graph.addPass("phantom_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         depth = pass.write(pass.createImage("depth", {VK_FORMAT_D32_SFLOAT_S8_UINT, 64, 64, 1, false}),
                            Access::DepthStencilAttachment, LoadOp::Clear, clear);
-    }, nullptr);
+    });
     graph.addPass("shadow_volumes", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         depth = pass.write(depth, Access::DepthReadStencilWrite, LoadOp::Clear, clear);
-    }, nullptr);
+    });
     graph.addPass("lighting", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(depth, Access::DepthRead);
         out = pass.write(out, Access::ColorAttachment, LoadOp::Clear, black());
-    }, nullptr);
+    });
     graph.markOutput(out);
 
     EXPECT_EQ(compileToText(graph, fakeLavapipe()),
@@ -235,18 +235,18 @@ TEST(CompileSchedule, TwoTransientsWithDisjointLifetimesShareMemory) {
     ResourceRef a, b;
     graph.addPass("fill_a", QueueClass::Compute, false, [&](PassBuilder& pass) {
         a = pass.write(pass.createImage("a", rgba8(16)), Access::StorageWriteCompute);
-    }, nullptr);
+    });
     graph.addPass("copy_a", QueueClass::Transfer, false, [&](PassBuilder& pass) {
         pass.read(a, Access::TransferSrc);
         outA = pass.write(outA, Access::TransferDst);
-    }, nullptr);
+    });
     graph.addPass("fill_b", QueueClass::Compute, false, [&](PassBuilder& pass) {
         b = pass.write(pass.createImage("b", rgba8(16)), Access::StorageWriteCompute);
-    }, nullptr);
+    });
     graph.addPass("copy_b", QueueClass::Transfer, false, [&](PassBuilder& pass) {
         pass.read(b, Access::TransferSrc);
         outB = pass.write(outB, Access::TransferDst);
-    }, nullptr);
+    });
     graph.markOutput(outA);
     graph.markOutput(outB);
 
@@ -283,7 +283,7 @@ TEST(CompileSchedule, PerViewImagesCarryTheViewCount) {
     ResourceRef eyes = graph.importImage("eyes", {VK_FORMAT_R8G8B8A8_UNORM, 64, 64, 1, true}, import);
     graph.addPass("stereo", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         eyes = pass.write(eyes, Access::ColorAttachment, LoadOp::Clear, black());
-    }, nullptr);
+    });
     graph.markOutput(eyes);
     EXPECT_EQ(compileToText(graph, fakeLavapipe()),
               "device fake-lavapipe, views 2\n"

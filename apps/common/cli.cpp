@@ -1,0 +1,39 @@
+#include "apps/common/cli.h"
+
+#include "engine/vk/check.h"
+#include "engine/vk/context.h"
+
+#include <cstdio>
+#include <exception>
+
+namespace phantom::apps {
+
+void addDeviceOptions(CLI::App& app, DeviceOptions& options) {
+    app.add_option("--device", options.device, "Vulkan device: index or part of its name (default: discrete, "
+                                               "else integrated, else any)");
+    app.add_flag("--validate", options.validate,
+                 "Khronos validation with synchronization validation; any message fails the run "
+                 "(also PHANTOM_VALIDATE=1)");
+}
+
+int runMain(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::printf("%s", app.help().c_str());
+        return 0;
+    } catch (const CLI::ParseError& error) {
+        std::fprintf(stderr, "%s: %s\nRun with --help for the options.\n", app.get_name().c_str(), error.what());
+        return kExitUsage;
+    }
+    try {
+        return body();
+    } catch (const vk::DeviceLost& error) {
+        std::fprintf(stderr, "%s: device lost: %s\n", app.get_name().c_str(), error.what());
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "%s: %s\n", app.get_name().c_str(), error.what());
+    }
+    return kExitRuntimeFailure;
+}
+
+}  // namespace phantom::apps

@@ -1,0 +1,122 @@
+// phantom-hmd: the mixed-reality runtime. With no arguments it runs the built-in demo through the
+// frame graph and writes the last frame under ./phantom-out/.
+#include "apps/common/atomic_file.h"
+#include "apps/common/cli.h"
+#include "apps/phantom-hmd/demo_frame.h"
+#include "apps/phantom-hmd/run_stats.h"
+#include "engine/graph/dump.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <regex>
+
+namespace {
+
+using namespace phantom;
+
+struct Options {
+    apps::DeviceOptions device;
+    uint32_t frames = 30;
+    uint32_t framesInFlight = 2;
+    std::string size = "640x480";
+    std::string out = "phantom-out";
+    std::string stats;
+    std::string dumpGraph;
+    bool stereo = false;
+};
+
+const std::regex kSizePattern(R"(([1-9]\d{0,4})x([1-9]\d{0,4}))");
+
+// --size was validated by the parser, so this cannot fail.
+apps::DemoSize parseSize(const std::string& text, bool stereo) {
+    std::smatch match;
+    std::regex_match(text, match, kSizePattern);
+    return {static_cast<uint32_t>(std::stoul(match[1])), static_cast<uint32_t>(std::stoul(match[2])),
+            stereo ? 2u : 1u};
+}
+
+void writeGraphDump(const std::filesystem::path& path, const graph::Executor& executor) {
+    const bool dot = path.extension() == ".dot" || path.extension() == ".gv";
+    apps::writeFileAtomically(path, dot ? graph::dumpDot(executor.graph(), executor.compiled())
+                                        : graph::dumpText(executor.graph(), executor.compiled()));
+    std::printf("graph written to %s\n", path.c_str());
+}
+
+void writeOutputImages(const std::filesystem::path& directory, const apps::DemoSize& size, const uint8_t* pixels) {
+    std::filesystem::create_directories(directory);
+    const size_t viewBytes = static_cast<size_t>(size.width) * size.height * 4;
+    for (uint32_t view = 0; view < size.views; ++view) {
+        std::string name = size.views == 1 ? "frame.png" : "frame_view" + std::to_string(view) + ".png";
+        apps::writePng(directory / name, size.width, size.height, pixels + view * viewBytes);
+        std::printf("wrote %s\n", (directory / name).c_str());
+    }
+}
+
+int run(const Options& options, const apps::DemoSize& size) {
+    vk::ContextOptions contextOptions;
+    contextOptions.validate = options.device.validate || vk::validationRequestedByEnvironment();
+    contextOptions.device = options.device.device;
+    contextOptions.applicationName = "phantom-hmd";
+    vk::Context context(contextOptions);
+    std::printf("device: %s%s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "");
+
+    apps::DemoFrame demo(context, size, options.framesInFlight);
+    graph::Executor executor(context, options.framesInFlight);
+    executor.setGraph(demo.buildGraph());
+    if (!options.dumpGraph.empty()) writeGraphDump(options.dumpGraph, executor);
+
+    apps::RunStats stats;
+    std::map<uint64_t, std::chrono::steady_clock::time_point> captured;
+    auto collect = [&] {
+        for (const graph::FrameTiming& timing : executor.takeTimings()) {
+            stats.addFrame(timing, captured.at(timing.frameIndex));
+            captured.erase(timing.frameIndex);
+        }
+    };
+    uint32_t lastSlot = 0;
+    for (uint32_t frame = 0; frame < options.frames; ++frame) {
+        lastSlot = executor.beginFrame();
+        collect();
+        captured[executor.frameIndex()] = demo.prepare(executor, lastSlot, executor.frameIndex());
+        executor.submitFrame();
+    }
+    executor.finish();
+    collect();
+
+    if (options.frames > 0) writeOutputImages(options.out, size, demo.readback(lastSlot));
+    if (!options.stats.empty()) {
+        nlohmann::json json = stats.toJson(context.deviceName(), size.width, size.height, size.views, executor.compiled());
+        apps::writeFileAtomically(options.stats, json.dump(2) + "\n");
+        std::printf("stats written to %s\n", options.stats.c_str());
+    }
+    if (context.validationMessageCount() > 0) {
+        std::fprintf(stderr, "phantom-hmd: %zu validation message(s); failing the run\n", context.validationMessageCount());
+        return apps::kExitRuntimeFailure;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"phantom-hmd: mixed-reality lighting and shadows, rendered through the Phantom frame graph.\n"
+                 "With no arguments, runs the built-in demo and writes its last frame under ./phantom-out/.",
+                 "phantom-hmd"};
+    Options options;
+    apps::addDeviceOptions(app, options.device);
+    app.add_option("--frames", options.frames, "frames to render")->check(CLI::NonNegativeNumber);
+    app.add_option("--frames-in-flight", options.framesInFlight, "frames the CPU may run ahead (at least 2)")
+        ->check(CLI::Range(2u, 8u));
+    app.add_option("--size", options.size, "output size, WIDTHxHEIGHT")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return std::regex_match(text, kSizePattern) ? std::string() : "'" + text + "' is not WIDTHxHEIGHT";
+            },
+            "WIDTHxHEIGHT"));
+    app.add_option("--out", options.out, "directory for the output image(s)");
+    app.add_option("--stats", options.stats, "write frame and per-pass GPU timings as JSON");
+    app.add_option("--dump-graph", options.dumpGraph, "write the compiled frame graph (.dot: Graphviz, else text)");
+    app.add_flag("--stereo", options.stereo, "two views rendered with multiview");
+    return apps::runMain(app, argc, argv, [&] { return run(options, parseSize(options.size, options.stereo)); });
+}

@@ -1,0 +1,27 @@
+// Composite: the real world behind, virtual content in front, into the output image.
+//   reads:  camera_linear (sampled in fragment), triangle_vertices (vertex buffer)
+//   writes: the output (imported colour attachment, sRGB: encoded by the hardware on store)
+//   records: a fullscreen triangle sampling the camera, then the virtual triangle
+// Later issues replace the flat triangle with lit virtual objects and phantoms.
+#pragma once
+
+#include "engine/graph/builder.h"
+#include "engine/vk/pipelines.h"
+#include "engine/vk/resources.h"
+
+namespace phantom::passes {
+
+class CompositePass {
+public:
+    CompositePass(const vk::Context& context, VkFormat outputFormat, uint32_t viewMask);
+    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef cameraLinear, graph::ResourceRef vertices,
+                           graph::ResourceRef output);
+
+private:
+    vk::Sampler sampler_;
+    vk::PipelineLayout layout_;
+    vk::Pipeline background_;
+    vk::Pipeline triangle_;
+};
+
+}  // namespace phantom::passes

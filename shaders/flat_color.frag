@@ -1,0 +1,11 @@
+#version 460
+layout(push_constant) uniform Push {
+    mat4 transform;
+    vec4 color;
+} push;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    outColor = push.color;
+}
