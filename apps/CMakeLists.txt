@@ -11,3 +11,17 @@ target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common n
 
 add_executable(phantom-hmd phantom-hmd/main.cpp)
 target_link_libraries(phantom-hmd PRIVATE phantom_hmd_lib)
+
+add_executable(phantom-conformance
+  phantom-conformance/case_aliasing.cpp
+  phantom-conformance/case_async_vertex.cpp
+  phantom-conformance/case_frames_in_flight.cpp
+  phantom-conformance/case_passes.cpp
+  phantom-conformance/case_triangle_coverage.cpp
+  phantom-conformance/case_two_sided_stencil.cpp
+  phantom-conformance/case_validation_catches.cpp
+  phantom-conformance/foundation_cases.cpp
+  phantom-conformance/main.cpp
+  phantom-conformance/reference_raster.cpp
+  phantom-conformance/run_one_frame.cpp)
+target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib)

@@ -10,22 +10,38 @@ ResourceRef addResource(GraphDecl& graph, ResourceDecl decl) {
     return {static_cast<uint32_t>(graph.resources.size() - 1), 0};
 }
 
-}  // namespace
-
-ResourceRef PassBuilder::createImage(std::string name, const ImageDesc& desc) {
+ResourceRef transientImage(GraphDecl& graph, std::string name, const ImageDesc& desc) {
     ResourceDecl decl;
     decl.name = std::move(name);
     decl.kind = ResourceKind::Image;
     decl.image = desc;
-    return addResource(graph_, std::move(decl));
+    return addResource(graph, std::move(decl));
 }
 
-ResourceRef PassBuilder::createBuffer(std::string name, VkDeviceSize size) {
+ResourceRef transientBuffer(GraphDecl& graph, std::string name, VkDeviceSize size) {
     ResourceDecl decl;
     decl.name = std::move(name);
     decl.kind = ResourceKind::Buffer;
     decl.buffer.size = size;
-    return addResource(graph_, std::move(decl));
+    return addResource(graph, std::move(decl));
+}
+
+}  // namespace
+
+ResourceRef PassBuilder::createImage(std::string name, const ImageDesc& desc) {
+    return transientImage(graph_, std::move(name), desc);
+}
+
+ResourceRef PassBuilder::createBuffer(std::string name, VkDeviceSize size) {
+    return transientBuffer(graph_, std::move(name), size);
+}
+
+ResourceRef GraphBuilder::createImage(std::string name, const ImageDesc& desc) {
+    return transientImage(graph_, std::move(name), desc);
+}
+
+ResourceRef GraphBuilder::createBuffer(std::string name, VkDeviceSize size) {
+    return transientBuffer(graph_, std::move(name), size);
 }
 
 void PassBuilder::read(ResourceRef ref, Access access) {

@@ -35,6 +35,8 @@ class GraphBuilder {
 public:
     explicit GraphBuilder(uint32_t viewCount = 1) { graph_.viewCount = viewCount; }
 
+    ResourceRef createImage(std::string name, const ImageDesc& desc);
+    ResourceRef createBuffer(std::string name, VkDeviceSize size);
     ResourceRef importImage(std::string name, const ImageDesc& desc, const ImportDesc& import);
     ResourceRef importBuffer(std::string name, VkDeviceSize size, const ImportDesc& import);
     void markOutput(ResourceRef ref) { graph_.resources.at(ref.id).output = true; }

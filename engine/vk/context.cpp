@@ -81,7 +81,7 @@ bool validationRequestedByEnvironment() {
     return value && *value && std::strcmp(value, "0") != 0;
 }
 
-Context::Context(const ContextOptions& options) : validate_(options.validate) {
+Context::Context(const ContextOptions& options) : validate_(options.validate), echoMessages_(options.echoMessages) {
     createInstance(options);
     choosePhysicalDevice(options.device);
     createDevice();
@@ -98,7 +98,7 @@ Context::~Context() {
 }
 
 void Context::recordMessage(const std::string& message) {
-    std::fprintf(stderr, "%s\n", message.c_str());
+    if (echoMessages_) std::fprintf(stderr, "%s\n", message.c_str());
     std::lock_guard lock(messagesMutex_);
     messages_.push_back(message);
     ++messageCount_;

@@ -18,6 +18,7 @@ struct ContextOptions {
     bool validate = false;
     std::string device;  // name substring or index; empty: discrete, else integrated, else any
     std::string applicationName = "phantom";
+    bool echoMessages = true;  // print each validation message to stderr as it arrives
 };
 
 // True when PHANTOM_VALIDATE is set to something other than 0 or empty.
@@ -75,6 +76,7 @@ private:
     void createDevice();
 
     bool validate_ = false;
+    bool echoMessages_ = true;
     bool debugUtils_ = false;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

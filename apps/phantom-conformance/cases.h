@@ -1,0 +1,19 @@
+// The foundation cases, one file each.
+#pragma once
+
+#include "apps/phantom-conformance/conformance_case.h"
+#include "apps/phantom-conformance/reference_raster.h"
+
+namespace phantom::conformance {
+
+// Compares a read-back RGBA8 image (lit: red above half) with the reference coverage.
+CaseResult checkCoverage(const uint8_t* rgba, const CoverageReference& reference, uint32_t width, uint32_t height);
+
+CaseResult runTriangleCoverage(vk::Context& context);
+CaseResult runAsyncComputeFeedsVertexStage(vk::Context& context);
+CaseResult runAliasedTransients(vk::Context& context);
+CaseResult runFramesInFlight(vk::Context& context);
+CaseResult runTwoSidedStencil(vk::Context& context);
+CaseResult runValidationCatchesAMissingBarrier(vk::Context& context);
+
+}  // namespace phantom::conformance

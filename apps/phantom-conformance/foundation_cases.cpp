@@ -1,0 +1,16 @@
+#include "apps/phantom-conformance/cases.h"
+
+namespace phantom::conformance {
+
+std::vector<ConformanceCase> foundationCases() {
+    return {
+        {"triangle_coverage", runTriangleCoverage, false},
+        {"async_compute_feeds_vertex_stage", runAsyncComputeFeedsVertexStage, false},
+        {"aliased_transients", runAliasedTransients, false},
+        {"frames_in_flight_100", runFramesInFlight, false},
+        {"two_sided_stencil_box", runTwoSidedStencil, false},
+        {"validation_catches_missing_barrier", runValidationCatchesAMissingBarrier, true},
+    };
+}
+
+}  // namespace phantom::conformance

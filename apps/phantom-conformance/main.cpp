@@ -1,0 +1,117 @@
+// phantom-conformance: runs every GPU conformance case on the chosen Vulkan device, each in its own
+// Vulkan context under the Khronos validation layer with synchronization validation, and prints
+// one line per case and a closing "N passed, M failed". Exit 1 if any case failed.
+#include "apps/common/atomic_file.h"
+#include "apps/common/cli.h"
+#include "apps/phantom-conformance/conformance_case.h"
+
+#include <chrono>
+#include <cstdio>
+#include <regex>
+#include <sstream>
+
+namespace {
+
+using namespace phantom;
+
+struct Outcome {
+    std::string name;
+    bool passed = false;
+    conformance::CaseResult result;
+    size_t messages = 0;
+    double seconds = 0;
+    std::string failure;
+};
+
+Outcome runCase(const conformance::ConformanceCase& c, const std::string& device) {
+    Outcome outcome;
+    outcome.name = c.name;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        vk::ContextOptions options;
+        options.validate = true;
+        options.device = device;
+        options.applicationName = "phantom-conformance";
+        options.echoMessages = !c.expectsValidationMessages;
+        vk::Context context(options);
+        outcome.result = c.run(context);
+        outcome.messages = context.validationMessageCount();
+        outcome.passed = outcome.result.passed && (c.expectsValidationMessages || outcome.messages == 0);
+        if (!c.expectsValidationMessages && outcome.messages > 0) {
+            outcome.failure = std::to_string(outcome.messages) + " validation message(s)";
+        }
+    } catch (const std::exception& error) {
+        outcome.passed = false;
+        outcome.failure = error.what();
+    }
+    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return outcome;
+}
+
+std::string xmlEscape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '&': out += "&amp;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string junit(const std::vector<Outcome>& outcomes, const std::string& device) {
+    size_t failures = 0;
+    for (const Outcome& o : outcomes) failures += o.passed ? 0 : 1;
+    std::ostringstream xml;
+    xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"phantom-conformance\" tests=\""
+        << outcomes.size() << "\" failures=\"" << failures << "\">\n";
+    for (const Outcome& o : outcomes) {
+        xml << "  <testcase classname=\"" << xmlEscape(device) << "\" name=\"" << xmlEscape(o.name) << "\" time=\""
+            << o.seconds << "\">\n";
+        xml << "    <system-out>error " << o.result.error << " tolerance " << o.result.tolerance << ": "
+            << xmlEscape(o.result.detail) << "</system-out>\n";
+        if (!o.passed) xml << "    <failure message=\"" << xmlEscape(o.failure.empty() ? o.result.detail : o.failure) << "\"/>\n";
+        xml << "  </testcase>\n";
+    }
+    xml << "</testsuite>\n";
+    return xml.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"phantom-conformance: the GPU conformance suite, on any Vulkan device, under validation.",
+                 "phantom-conformance"};
+    std::string device, junitPath, filter;
+    bool list = false;
+    app.add_option("--device", device, "Vulkan device: index or part of its name");
+    app.add_option("--junit", junitPath, "also write the results as JUnit XML");
+    app.add_option("--case", filter, "run only the cases whose name matches this regular expression");
+    app.add_flag("--list", list, "list the cases and exit");
+    return apps::runMain(app, argc, argv, [&] {
+        std::vector<conformance::ConformanceCase> cases = conformance::foundationCases();
+        if (list) {
+            for (const auto& c : cases) std::printf("%s\n", c.name.c_str());
+            return 0;
+        }
+        const std::regex pattern(filter.empty() ? ".*" : filter);
+        std::vector<Outcome> outcomes;
+        for (const auto& c : cases) {
+            if (!std::regex_search(c.name, pattern)) continue;
+            Outcome o = runCase(c, device);
+            std::printf("%-40s %s  error %-10g tolerance %-8g %.2fs  %s%s%s\n", o.name.c_str(),
+                        o.passed ? "PASS" : "FAIL", o.result.error, o.result.tolerance, o.seconds,
+                        o.result.detail.c_str(), o.failure.empty() ? "" : "; ", o.failure.c_str());
+            std::fflush(stdout);
+            outcomes.push_back(std::move(o));
+        }
+        size_t passed = 0;
+        for (const Outcome& o : outcomes) passed += o.passed ? 1 : 0;
+        if (!junitPath.empty()) apps::writeFileAtomically(junitPath, junit(outcomes, device.empty() ? "default" : device));
+        std::printf("%zu passed, %zu failed\n", passed, outcomes.size() - passed);
+        return passed == outcomes.size() && !outcomes.empty() ? 0 : apps::kExitRuntimeFailure;
+    });
+}
