@@ -8,3 +8,17 @@ target_link_libraries(phantom_graph_tests PRIVATE phantom_graph GTest::gtest_mai
 target_include_directories(phantom_graph_tests PRIVATE ${PROJECT_SOURCE_DIR})
 include(GoogleTest)
 gtest_discover_tests(phantom_graph_tests DISCOVERY_TIMEOUT 60)
+
+# The graph compiler must not depend on a Vulkan driver: its test binary links no libvulkan.
+add_test(NAME graph_tests_need_no_vulkan_library
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:phantom_graph_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_vulkan_link.cmake)
+
+# GPU: the conformance suite on lavapipe, every case under validation with synchronization validation.
+add_test(NAME conformance_lavapipe COMMAND phantom-conformance --device llvmpipe
+  --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance-lavapipe.xml)
+
+add_executable(phantom_hmd_cli_tests apps/hmd_cli_test.cpp)
+target_link_libraries(phantom_hmd_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(phantom_hmd_cli_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>")
+add_dependencies(phantom_hmd_cli_tests phantom-hmd)
+gtest_discover_tests(phantom_hmd_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
