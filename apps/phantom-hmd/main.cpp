@@ -24,7 +24,26 @@ struct Options {
     std::string stats;
     std::string dumpGraph;
     bool stereo = false;
+    bool listDevices = false;
 };
+
+const char* deviceTypeName(VkPhysicalDeviceType type) {
+    switch (type) {
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
+        default: return "other";
+    }
+}
+
+int listDevices() {
+    for (const vk::PhysicalDeviceInfo& device : vk::Context::listDevices()) {
+        std::printf("%u  %-40s %-10s Vulkan %u.%u\n", device.index, device.name.c_str(), deviceTypeName(device.type),
+                    VK_API_VERSION_MAJOR(device.apiVersion), VK_API_VERSION_MINOR(device.apiVersion));
+    }
+    return 0;
+}
 
 const std::regex kSizePattern(R"(([1-9]\d{0,4})x([1-9]\d{0,4}))");
 
@@ -86,7 +105,7 @@ int run(const Options& options, const apps::DemoSize& size) {
 
     if (options.frames > 0) writeOutputImages(options.out, size, demo.readback(lastSlot));
     if (!options.stats.empty()) {
-        nlohmann::json json = stats.toJson(context.deviceName(), size.width, size.height, size.views, executor.compiled());
+        nlohmann::json json = stats.toJson(context.deviceName(), size.width, size.height, size.views, executor);
         apps::writeFileAtomically(options.stats, json.dump(2) + "\n");
         std::printf("stats written to %s\n", options.stats.c_str());
     }
@@ -118,5 +137,8 @@ int main(int argc, char** argv) {
     app.add_option("--stats", options.stats, "write frame and per-pass GPU timings as JSON");
     app.add_option("--dump-graph", options.dumpGraph, "write the compiled frame graph (.dot: Graphviz, else text)");
     app.add_flag("--stereo", options.stereo, "two views rendered with multiview");
-    return apps::runMain(app, argc, argv, [&] { return run(options, parseSize(options.size, options.stereo)); });
+    app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices (index, name, type) and exit");
+    return apps::runMain(app, argc, argv, [&] {
+        return options.listDevices ? listDevices() : run(options, parseSize(options.size, options.stereo));
+    });
 }

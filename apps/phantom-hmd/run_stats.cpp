@@ -1,5 +1,7 @@
 #include "apps/phantom-hmd/run_stats.h"
 
+#include "engine/vk/memory.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,7 +29,8 @@ void RunStats::addFrame(const graph::FrameTiming& timing, std::chrono::steady_cl
 }
 
 nlohmann::json RunStats::toJson(const std::string& device, uint32_t width, uint32_t height, uint32_t views,
-                                const graph::CompiledGraph& compiled) const {
+                                const graph::Executor& executor) const {
+    const graph::CompiledGraph& compiled = executor.compiled();
     nlohmann::json passes = nlohmann::json::array();
     for (size_t i = 0; i < compiled.passes.size(); ++i) {
         nlohmann::json pass{{"name", compiled.passes[i].name}, {"queue", graph::laneName(compiled.passes[i].lane)}};
@@ -44,7 +47,13 @@ nlohmann::json RunStats::toJson(const std::string& device, uint32_t width, uint3
             {"frame_ms", {{"median", percentile(frameMs_, 0.5)}, {"p95", percentile(frameMs_, 0.95)}}},
             {"passes", passes},
             {"culled_passes", compiled.culled},
-            {"latency_ms", {{"median", percentile(latencyMs_, 0.5)}}}};
+            {"latency_ms", {{"median", percentile(latencyMs_, 0.5)}}},
+            {"memory",
+             {{"transient_bytes_per_slot", executor.transientBytesPerSlot()},
+              {"transient_bytes_unaliased", compiled.unaliasedBytes},
+              {"frames_in_flight", executor.framesInFlight()},
+              {"device_allocations", vk::DeviceMemory::liveAllocations()},
+              {"device_bytes", vk::DeviceMemory::liveBytes()}}}};
 }
 
 }  // namespace phantom::apps

@@ -20,7 +20,7 @@ class RunStats {
 public:
     void addFrame(const graph::FrameTiming& timing, std::chrono::steady_clock::time_point captured);
     nlohmann::json toJson(const std::string& device, uint32_t width, uint32_t height, uint32_t views,
-                          const graph::CompiledGraph& compiled) const;
+                          const graph::Executor& executor) const;
 
 private:
     std::vector<double> frameMs_;

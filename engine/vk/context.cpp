@@ -1,5 +1,7 @@
 #include "engine/vk/context.h"
 
+#include "engine/vk/debug.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -304,6 +306,12 @@ void Context::createDevice() {
             vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
         cmdEndLabel = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
             vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
+    }
+    setName(*this, VK_OBJECT_TYPE_DEVICE, device_, "phantom.device");
+    for (uint32_t f = 0; f < queues_.size(); ++f) {
+        for (uint32_t i = 0; i < queues_[f].size(); ++i) {
+            setName(*this, VK_OBJECT_TYPE_QUEUE, queues_[f][i], "queue.family" + std::to_string(f) + "." + std::to_string(i));
+        }
     }
 }
 

@@ -51,6 +51,10 @@ TEST(PhantomHmd, HundredValidatedFramesWriteStatsImageAndGraph) {
     EXPECT_GE(stats["frame_ms"]["p95"].get<double>(), stats["frame_ms"]["median"].get<double>());
     EXPECT_GT(stats["latency_ms"]["median"].get<double>(), 0.0);
     EXPECT_TRUE(stats["culled_passes"].is_array());
+    const auto& memory = stats["memory"];
+    EXPECT_GT(memory["transient_bytes_per_slot"].get<uint64_t>(), 0u);
+    EXPECT_LE(memory["transient_bytes_per_slot"].get<uint64_t>(), memory["transient_bytes_unaliased"].get<uint64_t>());
+    EXPECT_EQ(memory["frames_in_flight"], 2);
     std::vector<std::string> names;
     for (const auto& pass : stats["passes"]) {
         names.push_back(pass["name"]);
@@ -83,6 +87,13 @@ TEST(PhantomHmd, StereoWritesOneImagePerView) {
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_TRUE(fs::exists(dir / "phantom-out" / "frame_view0.png"));
     EXPECT_TRUE(fs::exists(dir / "phantom-out" / "frame_view1.png"));
+}
+
+TEST(PhantomHmd, ListsTheDevices) {
+    const fs::path dir = freshDirectory("list");
+    HmdRun run = runHmd("--list-devices", dir);
+    EXPECT_EQ(run.exitCode, 0);
+    EXPECT_NE(run.output.find("llvmpipe"), std::string::npos) << run.output;
 }
 
 TEST(PhantomHmd, UsageErrorsExitWithTwo) {
