@@ -445,14 +445,41 @@ private:
             CompiledResource& res = out_.resources[placedResource[i]];
             res.heap = plan.placements[i].heap;
             res.offset = plan.placements[i].offset;
-            for (size_t j = 0; j < requests.size(); ++j) {
-                const CompiledResource& other = out_.resources[placedResource[j]];
-                bool earlier = requests[j].lastPass < requests[i].firstPass;
-                bool sameMemory = plan.placements[j].heap == res.heap && other.offset < res.offset + res.size &&
-                                  res.offset < other.offset + other.size;
-                if (earlier && sameMemory) res.aliases.push_back(other.decl);
-            }
         }
+        for (size_t i = 0; i < requests.size(); ++i) findAliases(requests, placedResource, i);
+    }
+
+    // The earlier transients whose memory transient i reuses, latest first. One that a later
+    // occupant's range covers is left out: that occupant already started after it, and transient i
+    // starts after that occupant, so the order holds without the older dependency.
+    void findAliases(const std::vector<PlacementRequest>& requests, const std::vector<uint32_t>& placedResource,
+                     size_t i) {
+        CompiledResource& res = out_.resources[placedResource[i]];
+        std::vector<size_t> candidates;
+        for (size_t j = 0; j < requests.size(); ++j) {
+            const CompiledResource& other = out_.resources[placedResource[j]];
+            const bool earlier = requests[j].lastPass < requests[i].firstPass;
+            const bool sameMemory = other.heap == res.heap && other.offset < res.offset + res.size &&
+                                    res.offset < other.offset + other.size;
+            if (earlier && sameMemory) candidates.push_back(j);
+        }
+        std::sort(candidates.begin(), candidates.end(), [&](size_t a, size_t b) {
+            return requests[a].lastPass != requests[b].lastPass ? requests[a].lastPass > requests[b].lastPass : a < b;
+        });
+        std::vector<size_t> kept;
+        for (size_t j : candidates) {
+            const CompiledResource& older = out_.resources[placedResource[j]];
+            const VkDeviceSize begin = std::max(older.offset, res.offset);
+            const VkDeviceSize end = std::min(older.offset + older.size, res.offset + res.size);
+            const bool covered = std::any_of(kept.begin(), kept.end(), [&](size_t k) {
+                const CompiledResource& later = out_.resources[placedResource[k]];
+                return requests[j].lastPass < requests[k].firstPass && later.offset <= begin &&
+                       end <= later.offset + later.size;
+            });
+            if (!covered) kept.push_back(j);
+        }
+        for (size_t j : kept) res.aliases.push_back(placedResource[j]);
+        std::sort(res.aliases.begin(), res.aliases.end());
     }
 
     // The hazard walk: each use is checked against the resource's last writes and the reads since;

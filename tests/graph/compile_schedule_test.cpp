@@ -300,3 +300,32 @@ TEST(CompileSchedule, PerViewImagesCarryTheViewCount) {
 
 }  // namespace
 }  // namespace phantom::graph
+
+namespace phantom::graph {
+namespace {
+
+TEST(CompileSchedule, AReusedRangeDependsOnlyOnItsLatestOccupant) {
+    GraphBuilder graph;
+    ImportDesc readback;
+    readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    std::vector<ResourceRef> scratch;
+    for (int i = 0; i < 3; ++i) {
+        ResourceRef out = graph.importBuffer("out" + std::to_string(i), 1024, readback);
+        ResourceRef s = graph.createImage("s" + std::to_string(i), rgba8(16));
+        graph.addPass("fill" + std::to_string(i), QueueClass::Compute, false,
+                      [&](PassBuilder& pass) { s = pass.write(s, Access::StorageWriteCompute); });
+        graph.addPass("copy" + std::to_string(i), QueueClass::Transfer, false, [&](PassBuilder& pass) {
+            pass.read(s, Access::TransferSrc);
+            out = pass.write(out, Access::TransferDst);
+        });
+        graph.markOutput(out);
+        scratch.push_back(s);
+    }
+    CompiledGraph compiled = compile(graph.decl(), fakeLavapipe());
+    EXPECT_EQ(compiled.resources[scratch[1].id].aliases, std::vector<uint32_t>{scratch[0].id});
+    EXPECT_EQ(compiled.resources[scratch[2].id].aliases, std::vector<uint32_t>{scratch[1].id});
+    EXPECT_EQ(compiled.heaps.at(0).size, 1024u);
+}
+
+}  // namespace
+}  // namespace phantom::graph
