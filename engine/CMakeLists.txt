@@ -25,3 +25,16 @@ target_link_libraries(phantom_vk PUBLIC Vulkan::Vulkan glm::glm PRIVATE phantom_
 find_package(Threads REQUIRED)
 add_library(phantom_graph_exec STATIC graph/execute.cpp)
 target_link_libraries(phantom_graph_exec PUBLIC phantom_graph phantom_vk Threads::Threads)
+
+if(NOT PHANTOM_CORE_ONLY)
+  # Spherical harmonics and light probes (OpenEXR, stb_image for Radiance .hdr).
+  add_library(phantom_sh STATIC
+    sh/basis.cpp
+    sh/irradiance.cpp
+    sh/probe.cpp
+    sh/probe_io.cpp
+    sh/quadrature.cpp
+    sh/rotation.cpp)
+  target_include_directories(phantom_sh PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(phantom_sh PUBLIC glm::glm OpenEXR::OpenEXR PRIVATE PkgConfig::STB)
+endif()

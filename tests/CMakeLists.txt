@@ -22,3 +22,13 @@ target_link_libraries(phantom_hmd_cli_tests PRIVATE GTest::gtest_main nlohmann_j
 target_compile_definitions(phantom_hmd_cli_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>")
 add_dependencies(phantom_hmd_cli_tests phantom-hmd)
 gtest_discover_tests(phantom_hmd_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
+
+# Spherical harmonics and light probes (CPU; real probes copied into tests/data/hdr).
+add_executable(phantom_sh_tests
+  sh/basis_test.cpp
+  sh/probe_data_test.cpp
+  sh/projection_test.cpp
+  sh/rotation_irradiance_test.cpp)
+target_link_libraries(phantom_sh_tests PRIVATE phantom_sh GTest::gtest_main)
+target_compile_definitions(phantom_sh_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_sh_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,121 @@
+#include "engine/sh/probe_io.h"
+
+#include <OpenEXR/ImfArray.h>
+#include <OpenEXR/ImfEnvmapAttribute.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfRgbaFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <stb/stb_image.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+
+namespace phantom::sh {
+namespace {
+
+constexpr float kHalfMax = 65504.0f;
+
+ProbeLayout layoutFromShape(const std::filesystem::path& path, uint32_t width, uint32_t height) {
+    if (width == 2 * height) return ProbeLayout::LatLong;
+    if (width == height) return ProbeLayout::AngularMap;
+    if (height == 6 * width) return ProbeLayout::CubeStrip;
+    throw ProbeError("probe '" + path.string() + "' is " + std::to_string(width) + "x" + std::to_string(height) +
+                     ": not 2:1 (lat-long), 1:1 (angular map) or 1:6 (cube strip)");
+}
+
+Probe readExr(const std::filesystem::path& path) {
+    try {
+        Imf::RgbaInputFile file(path.c_str());
+        const Imath::Box2i window = file.dataWindow();
+        const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+        Imf::Array2D<Imf::Rgba> pixels(height, width);
+        file.setFrameBuffer(&pixels[0][0] - window.min.x - static_cast<ptrdiff_t>(window.min.y) * width, 1,
+                            static_cast<size_t>(width));
+        file.readPixels(window.min.y, window.max.y);
+        Probe probe;
+        probe.source = path.string();
+        probe.width = static_cast<uint32_t>(width);
+        probe.height = static_cast<uint32_t>(height);
+        if (Imf::hasEnvmap(file.header())) {
+            probe.layout = Imf::envmap(file.header()) == Imf::ENVMAP_CUBE ? ProbeLayout::CubeStrip : ProbeLayout::LatLong;
+        } else {
+            probe.layout = layoutFromShape(path, probe.width, probe.height);
+        }
+        probe.rgb.resize(3 * static_cast<size_t>(width) * height);
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const Imf::Rgba& p = pixels[y][x];
+                float* out = &probe.rgb[3 * (static_cast<size_t>(y) * width + x)];
+                out[0] = p.r;
+                out[1] = p.g;
+                out[2] = p.b;
+            }
+        }
+        return probe;
+    } catch (const ProbeError&) {
+        throw;
+    } catch (const std::exception& error) {
+        throw ProbeError("cannot read probe '" + path.string() + "': " + error.what());
+    }
+}
+
+Probe readRadiance(const std::filesystem::path& path) {
+    int width = 0, height = 0, channels = 0;
+    std::unique_ptr<float, void (*)(void*)> data(stbi_loadf(path.c_str(), &width, &height, &channels, 3), stbi_image_free);
+    if (!data) {
+        throw ProbeError("cannot read probe '" + path.string() + "': " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error"));
+    }
+    Probe probe;
+    probe.source = path.string();
+    probe.width = static_cast<uint32_t>(width);
+    probe.height = static_cast<uint32_t>(height);
+    probe.layout = layoutFromShape(path, probe.width, probe.height);
+    probe.rgb.assign(data.get(), data.get() + 3 * static_cast<size_t>(width) * height);
+    return probe;
+}
+
+}  // namespace
+
+Probe loadProbe(const std::filesystem::path& path, const ProbeLoadOptions& options, ProbeLoadReport* report) {
+    if (!std::ifstream(path)) throw ProbeError("cannot open probe '" + path.string() + "'");
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    Probe probe;
+    if (extension == ".exr") {
+        probe = readExr(path);
+    } else if (extension == ".hdr" || extension == ".pic") {
+        probe = readRadiance(path);
+    } else {
+        throw ProbeError("probe '" + path.string() + "': unknown format (expected .exr or .hdr)");
+    }
+    ProbeLoadReport local;
+    static const char* kChannels[3] = {"r", "g", "b"};
+    for (size_t i = 0; i < probe.rgb.size(); ++i) {
+        float& v = probe.rgb[i];
+        if (!std::isfinite(v)) {
+            if (!options.clampNonFinite) {
+                const size_t pixel = i / 3;
+                throw ProbeError("probe '" + path.string() + "' has a non-finite value (" + (std::isnan(v) ? "NaN" : "infinity") +
+                                 ") at pixel (" + std::to_string(pixel % probe.width) + ", " +
+                                 std::to_string(pixel / probe.width) + ") channel " + kChannels[i % 3]);
+            }
+            v = 0.0f;
+            ++local.nonFiniteClamped;
+        } else if (v < 0.0f) {
+            v = 0.0f;
+            ++local.negativeClamped;
+        } else if (v > kHalfMax) {
+            ++local.aboveHalfMax;
+        }
+    }
+    if (report) *report = local;
+    return probe;
+}
+
+void clampToHalfRange(Probe& probe) {
+    for (float& v : probe.rgb) v = std::min(v, kHalfMax);
+}
+
+}  // namespace phantom::sh

@@ -1,0 +1,164 @@
+// Real probes (tests/data/hdr, copied from ../shared/data): irradiance from nine coefficients
+// against the brute-force integral of the probe, the lat-long and cube versions of one scene, and
+// bad files.
+#include "engine/sh/irradiance.h"
+#include "engine/sh/probe_io.h"
+
+#include <OpenEXR/ImfRgbaFile.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace phantom::sh {
+namespace {
+
+const std::filesystem::path kData = PHANTOM_TEST_DATA "/hdr";
+
+struct IrradianceError {
+    double mean = 0, max = 0;
+};
+
+std::vector<glm::dvec3> spreadNormals(int count) {
+    std::vector<glm::dvec3> normals;
+    for (int i = 0; i < count; ++i) {
+        const double z = 1 - (i + 0.5) * 2.0 / count, ring = std::sqrt(1 - z * z), phi = i * 2.399963229728653;
+        normals.push_back({ring * std::cos(phi), ring * std::sin(phi), z});
+    }
+    return normals;
+}
+
+// The reference: sum over texels of L(w) max(0, n . w) dw (green channel).
+std::vector<double> bruteForceIrradiance(const Probe& probe, const std::vector<glm::dvec3>& normals) {
+    std::vector<double> result(normals.size(), 0.0);
+    forEachTexel(probe, [&](uint32_t x, uint32_t y, const glm::dvec3& w, double dw) {
+        const double radiance = probe.pixel(x, y).g * dw;
+        for (size_t i = 0; i < normals.size(); ++i) {
+            const double c = normals[i].x * w.x + normals[i].y * w.y + normals[i].z * w.z;
+            if (c > 0) result[i] += radiance * c;
+        }
+    });
+    return result;
+}
+
+IrradianceError irradianceError(const Probe& probe, const std::optional<DirectionalLight>& sun, int bands,
+                                const std::vector<glm::dvec3>& normals, const std::vector<double>& reference) {
+    const ShRgb e = convolveClampedCosine(project(probe, bands));
+    IrradianceError error;
+    for (size_t i = 0; i < normals.size(); ++i) {
+        const double relative = std::abs(irradiance(e, sun, normals[i]).y - reference[i]) / reference[i];
+        error.mean += relative / static_cast<double>(normals.size());
+        error.max = std::max(error.max, relative);
+    }
+    return error;
+}
+
+struct ProbeBounds {
+    const char* name;
+    IrradianceError nine, nineWithSunExtracted, sixtyFour;
+};
+
+TEST(ProbeData, IrradianceAgainstTheBruteForceIntegral) {
+    // Bounds a little above what was measured (the closing note has the figures): nine coefficients
+    // alone do well on soft light and poorly under a hard sun (Kerner) or bright windows (Uffizi);
+    // extracting the sun restores nine coefficients, and 64 coefficients converge on both.
+    const ProbeBounds bounds[] = {{"probulator_uffizi.hdr", {0.09, 0.55}, {0.09, 0.55}, {0.010, 0.08}},
+                                  {"openexr_KernerEnvLatLong.exr", {0.06, 0.30}, {0.016, 0.08}, {0.015, 0.11}}};
+    const std::vector<glm::dvec3> normals = spreadNormals(200);
+    for (const ProbeBounds& bound : bounds) {
+        const Probe original = loadProbe(kData / bound.name);
+        const std::vector<double> reference = bruteForceIrradiance(original, normals);
+        const IrradianceError nine = irradianceError(original, std::nullopt, 3, normals, reference);
+        const IrradianceError sixtyFour = irradianceError(original, std::nullopt, 8, normals, reference);
+        Probe withoutSun = original;
+        const std::optional<DirectionalLight> sun = extractSun(withoutSun, 200.0);
+        const IrradianceError split = irradianceError(withoutSun, sun, 3, normals, reference);
+        std::printf("%s: relative irradiance error, 9 coefficients mean %.2f%% max %.2f%%; 9 + extracted sun (%zu px) "
+                    "mean %.2f%% max %.2f%%; 64 coefficients mean %.2f%% max %.2f%%\n",
+                    bound.name, 100 * nine.mean, 100 * nine.max, sun ? sun->pixels : 0, 100 * split.mean,
+                    100 * split.max, 100 * sixtyFour.mean, 100 * sixtyFour.max);
+        EXPECT_LT(nine.mean, bound.nine.mean) << bound.name;
+        EXPECT_LT(nine.max, bound.nine.max) << bound.name;
+        EXPECT_LT(split.mean, bound.nineWithSunExtracted.mean) << bound.name;
+        EXPECT_LT(split.max, bound.nineWithSunExtracted.max) << bound.name;
+        EXPECT_LT(sixtyFour.mean, bound.sixtyFour.mean) << bound.name;
+        EXPECT_LT(sixtyFour.max, bound.sixtyFour.max) << bound.name;
+    }
+}
+
+TEST(ProbeData, KernerLatLongAndCubeGiveTheSameCoefficients) {
+    const Probe latLong = loadProbe(kData / "openexr_KernerEnvLatLong.exr");
+    const Probe cube = loadProbe(kData / "openexr_KernerEnvCube.exr");
+    ASSERT_EQ(latLong.layout, ProbeLayout::LatLong);
+    ASSERT_EQ(cube.layout, ProbeLayout::CubeStrip);
+    const ShRgb a = project(latLong, 4), b = project(cube, 4);
+    const double l00 = a.coefficients[0].y;
+    double worst = 0;
+    for (size_t i = 0; i < a.coefficients.size(); ++i) {
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a.coefficients[i][c] - b.coefficients[i][c]));
+    }
+    std::printf("largest lat-long/cube difference over 16 coefficients: %.3f%% of L00\n", 100 * worst / l00);
+    EXPECT_LT(worst, 0.01 * l00);
+}
+
+std::filesystem::path writeExr(const std::string& name, int width, int height, float poison, int px, int py) {
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+    std::vector<Imf::Rgba> pixels(size_t(width) * height, Imf::Rgba(0.5f, 0.5f, 0.5f, 1.0f));
+    pixels[size_t(py) * width + px].g = poison;
+    Imf::RgbaOutputFile file(path.c_str(), width, height, Imf::WRITE_RGBA);
+    file.setFrameBuffer(pixels.data(), 1, size_t(width));
+    file.writePixels(height);
+    return path;
+}
+
+TEST(ProbeData, ANonFinitePixelIsRejectedWithItsPosition) {
+    const auto path = writeExr("phantom-nan-probe.exr", 16, 8, NAN, 3, 2);
+    try {
+        loadProbe(path);
+        FAIL() << "a NaN pixel was accepted";
+    } catch (const ProbeError& error) {
+        EXPECT_NE(std::string(error.what()).find("non-finite value (NaN) at pixel (3, 2) channel g"), std::string::npos)
+            << error.what();
+        EXPECT_NE(std::string(error.what()).find("phantom-nan-probe.exr"), std::string::npos);
+    }
+    ProbeLoadReport report;
+    const Probe clamped = loadProbe(path, {true}, &report);
+    EXPECT_EQ(report.nonFiniteClamped, 1u);
+    EXPECT_EQ(clamped.pixel(3, 2).g, 0.0f);
+}
+
+TEST(ProbeData, NegativeAndHugeValuesAreReported) {
+    const auto path = writeExr("phantom-odd-probe.exr", 16, 8, -2.0f, 1, 1);
+    ProbeLoadReport report;
+    const Probe probe = loadProbe(path, {}, &report);
+    EXPECT_EQ(report.negativeClamped, 1u);
+    EXPECT_EQ(probe.pixel(1, 1).g, 0.0f);
+    Probe huge = probe;
+    huge.rgb[0] = 1e6f;
+    clampToHalfRange(huge);
+    EXPECT_EQ(huge.rgb[0], 65504.0f);
+}
+
+TEST(ProbeData, UnreadableTruncatedAndMisshapenFilesAreClearErrors) {
+    EXPECT_THROW(loadProbe("/nonexistent/probe.exr"), ProbeError);
+    const auto truncated = std::filesystem::temp_directory_path() / "phantom-truncated.exr";
+    {
+        std::ifstream in(kData / "openexr_KernerEnvLatLong.exr", std::ios::binary);
+        std::vector<char> bytes(4096);
+        in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        std::ofstream(truncated, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    try {
+        loadProbe(truncated);
+        FAIL() << "a truncated file was accepted";
+    } catch (const ProbeError& error) {
+        EXPECT_NE(std::string(error.what()).find("phantom-truncated.exr"), std::string::npos) << error.what();
+    }
+    const auto misshapen = writeExr("phantom-misshapen.exr", 30, 7, 1.0f, 0, 0);
+    EXPECT_THROW(loadProbe(misshapen), ProbeError);
+}
+
+}  // namespace
+}  // namespace phantom::sh
