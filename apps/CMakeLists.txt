@@ -25,3 +25,8 @@ add_executable(phantom-conformance
   phantom-conformance/reference_raster.cpp
   phantom-conformance/run_one_frame.cpp)
 target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib)
+
+add_executable(phantom-bake
+  phantom-bake/main.cpp
+  phantom-bake/probe_command.cpp)
+target_link_libraries(phantom-bake PRIVATE phantom_sh phantom_app_common nlohmann_json::nlohmann_json)

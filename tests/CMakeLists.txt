@@ -19,6 +19,7 @@ add_test(NAME conformance_lavapipe COMMAND phantom-conformance --device llvmpipe
 
 add_executable(phantom_hmd_cli_tests apps/hmd_cli_test.cpp)
 target_link_libraries(phantom_hmd_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(phantom_hmd_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(phantom_hmd_cli_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>")
 add_dependencies(phantom_hmd_cli_tests phantom-hmd)
 gtest_discover_tests(phantom_hmd_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
@@ -32,3 +33,11 @@ add_executable(phantom_sh_tests
 target_link_libraries(phantom_sh_tests PRIVATE phantom_sh GTest::gtest_main)
 target_compile_definitions(phantom_sh_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_sh_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(phantom_bake_cli_tests apps/bake_cli_test.cpp)
+target_include_directories(phantom_bake_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_bake_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+target_compile_definitions(phantom_bake_cli_tests PRIVATE PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(phantom_bake_cli_tests phantom-bake)
+gtest_discover_tests(phantom_bake_cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,42 +1,25 @@
 // phantom-hmd as a user runs it: the documented flags, the --stats schema (ARCHITECTURE §7), the
 // graph dump, the output image, and the exit codes for bad usage and a device that is not there.
+#include "tests/apps/run_program.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 
 namespace {
 
 namespace fs = std::filesystem;
+using phantom::testing::freshDirectory;
 
-struct HmdRun {
-    int exitCode;
-    std::string output;
-};
-
-HmdRun runHmd(const std::string& arguments, const fs::path& directory) {
-    const fs::path log = directory / "log.txt";
-    const std::string command = "cd '" + directory.string() + "' && '" PHANTOM_HMD_PATH "' " + arguments + " > '" +
-                                log.string() + "' 2>&1";
-    const int status = std::system(command.c_str());
-    std::ifstream in(log);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
-}
-
-fs::path freshDirectory(const std::string& name) {
-    fs::path directory = fs::temp_directory_path() / ("phantom-hmd-test-" + name);
-    fs::remove_all(directory);
-    fs::create_directories(directory);
-    return directory;
+phantom::testing::ProgramRun runHmd(const std::string& arguments, const fs::path& directory) {
+    return phantom::testing::runProgram(PHANTOM_HMD_PATH, arguments, directory);
 }
 
 TEST(PhantomHmd, HundredValidatedFramesWriteStatsImageAndGraph) {
     const fs::path dir = freshDirectory("stats");
-    HmdRun run = runHmd("--device llvmpipe --validate --frames 100 --size 320x240 --stats s.json --dump-graph g.dot", dir);
+    phantom::testing::ProgramRun run = runHmd("--device llvmpipe --validate --frames 100 --size 320x240 --stats s.json --dump-graph g.dot", dir);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_EQ(run.output.find("validation"), run.output.find("validation on")) << run.output;
 
@@ -76,14 +59,14 @@ TEST(PhantomHmd, HundredValidatedFramesWriteStatsImageAndGraph) {
 
 TEST(PhantomHmd, NoArgumentsRunsTheDemoIntoPhantomOut) {
     const fs::path dir = freshDirectory("demo");
-    HmdRun run = runHmd("", dir);
+    phantom::testing::ProgramRun run = runHmd("", dir);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_TRUE(fs::exists(dir / "phantom-out" / "frame.png"));
 }
 
 TEST(PhantomHmd, StereoWritesOneImagePerView) {
     const fs::path dir = freshDirectory("stereo");
-    HmdRun run = runHmd("--device llvmpipe --validate --stereo --frames 3 --size 160x120", dir);
+    phantom::testing::ProgramRun run = runHmd("--device llvmpipe --validate --stereo --frames 3 --size 160x120", dir);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_TRUE(fs::exists(dir / "phantom-out" / "frame_view0.png"));
     EXPECT_TRUE(fs::exists(dir / "phantom-out" / "frame_view1.png"));
@@ -91,7 +74,7 @@ TEST(PhantomHmd, StereoWritesOneImagePerView) {
 
 TEST(PhantomHmd, ListsTheDevices) {
     const fs::path dir = freshDirectory("list");
-    HmdRun run = runHmd("--list-devices", dir);
+    phantom::testing::ProgramRun run = runHmd("--list-devices", dir);
     EXPECT_EQ(run.exitCode, 0);
     EXPECT_NE(run.output.find("llvmpipe"), std::string::npos) << run.output;
 }
@@ -101,14 +84,14 @@ TEST(PhantomHmd, UsageErrorsExitWithTwo) {
     EXPECT_EQ(runHmd("--size 640by480", dir).exitCode, 2);
     EXPECT_EQ(runHmd("--frames-in-flight 1", dir).exitCode, 2);
     EXPECT_EQ(runHmd("--no-such-flag", dir).exitCode, 2);
-    HmdRun help = runHmd("--help", dir);
+    phantom::testing::ProgramRun help = runHmd("--help", dir);
     EXPECT_EQ(help.exitCode, 0);
     EXPECT_NE(help.output.find("--dump-graph"), std::string::npos);
 }
 
 TEST(PhantomHmd, AMissingDeviceIsARuntimeErrorThatNamesIt) {
     const fs::path dir = freshDirectory("device");
-    HmdRun run = runHmd("--device no-such-gpu --frames 1 --stats s.json", dir);
+    phantom::testing::ProgramRun run = runHmd("--device no-such-gpu --frames 1 --stats s.json", dir);
     EXPECT_EQ(run.exitCode, 1);
     EXPECT_NE(run.output.find("'no-such-gpu' matches no Vulkan device"), std::string::npos) << run.output;
     EXPECT_FALSE(fs::exists(dir / "s.json"));
