@@ -27,6 +27,7 @@ add_executable(phantom-conformance
 target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib)
 
 add_executable(phantom-bake
+  phantom-bake/bake_command.cpp
   phantom-bake/main.cpp
   phantom-bake/probe_command.cpp)
-target_link_libraries(phantom-bake PRIVATE phantom_sh phantom_app_common nlohmann_json::nlohmann_json)
+target_link_libraries(phantom-bake PRIVATE phantom_bake phantom_sh phantom_app_common nlohmann_json::nlohmann_json)

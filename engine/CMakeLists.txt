@@ -38,3 +38,16 @@ if(NOT PHANTOM_CORE_ONLY)
   target_include_directories(phantom_sh PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_sh PUBLIC glm::glm OpenEXR::OpenEXR PRIVATE PkgConfig::STB)
 endif()
+
+if(NOT PHANTOM_CORE_ONLY)
+  # Meshes from files (assimp) and the Embree bake of SH transfer.
+  add_library(phantom_scene STATIC scene/mesh.cpp)
+  target_include_directories(phantom_scene PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(phantom_scene PUBLIC glm::glm PRIVATE assimp::assimp)
+
+  add_library(phantom_bake STATIC
+    bake/ray_scene.cpp
+    bake/transfer_bake.cpp
+    bake/transfer_file.cpp)
+  target_link_libraries(phantom_bake PUBLIC phantom_scene phantom_sh embree Threads::Threads)
+endif()

@@ -28,6 +28,9 @@ int runMain(CLI::App& app, int argc, char** argv, const std::function<int()>& bo
     }
     try {
         return body();
+    } catch (const CLI::Error& error) {
+        std::fprintf(stderr, "%s: %s\nRun with --help for the options.\n", app.get_name().c_str(), error.what());
+        return kExitUsage;
     } catch (const vk::DeviceLost& error) {
         std::fprintf(stderr, "%s: device lost: %s\n", app.get_name().c_str(), error.what());
     } catch (const std::exception& error) {
