@@ -36,8 +36,18 @@ gtest_discover_tests(phantom_sh_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(phantom_bake_cli_tests apps/bake_cli_test.cpp)
 target_include_directories(phantom_bake_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_bake_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+target_link_libraries(phantom_bake_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+  phantom_bake)
 target_compile_definitions(phantom_bake_cli_tests PRIVATE PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>"
-  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PHANTOM_SHARED_MESH="${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/probulator_bunny.obj")
 add_dependencies(phantom_bake_cli_tests phantom-bake)
 gtest_discover_tests(phantom_bake_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The Embree transfer bake and its file format.
+add_executable(phantom_bake_tests
+  bake/bake_file_test.cpp
+  bake/transfer_test.cpp)
+target_include_directories(phantom_bake_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_bake_tests PRIVATE phantom_bake GTest::gtest_main)
+gtest_discover_tests(phantom_bake_tests DISCOVERY_TIMEOUT 60)

@@ -178,6 +178,17 @@ BakeFile mergeShards(const std::vector<BakeFile>& shards, const std::vector<std:
     return merged;
 }
 
+void checkMatchesMesh(const BakeFile& file, const std::string& fileName, uint64_t meshVertices, uint64_t meshHash,
+                      const std::string& meshName) {
+    if (file.header.meshVertices != meshVertices) {
+        throw BakeFileError("bake file '" + fileName + "' is for a mesh of " + std::to_string(file.header.meshVertices) +
+                            " vertices, but '" + meshName + "' has " + std::to_string(meshVertices));
+    }
+    if (file.header.meshHash != meshHash) {
+        throw BakeFileError("bake file '" + fileName + "' was baked for other geometry than '" + meshName + "'");
+    }
+}
+
 std::string describe(const BakeFile& file) {
     const BakeHeader& h = file.header;
     std::ostringstream out;

@@ -61,4 +61,8 @@ BakeFile mergeShards(const std::vector<BakeFile>& shards, const std::vector<std:
 
 std::string describe(const BakeFile& file);
 
+// Throws BakeFileError when `file` was not baked for `mesh` (vertex count or geometry differ).
+void checkMatchesMesh(const BakeFile& file, const std::string& fileName, uint64_t meshVertices, uint64_t meshHash,
+                      const std::string& meshName);
+
 }  // namespace phantom::bake

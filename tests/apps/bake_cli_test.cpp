@@ -1,5 +1,7 @@
 // phantom-bake probe as a user runs it: the JSON a tool would parse, and the errors.
+#include "engine/bake/transfer_file.h"
 #include "tests/apps/run_program.h"
+#include "tests/bake/test_meshes.h"
 
 #include <OpenEXR/ImfRgbaFile.h>
 #include <gtest/gtest.h>
@@ -64,6 +66,91 @@ TEST(PhantomBakeProbe, UsageErrorsExitWithTwo) {
     EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, "probe x.exr --window gauss", dir).exitCode, 2);
     EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, "", dir).exitCode, 2);
     EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, "--help", dir).exitCode, 0);
+}
+
+}  // namespace
+
+namespace {
+
+using phantom::testing::freshDirectory;
+using phantom::testing::runProgram;
+
+void writeObj(const std::filesystem::path& path, const phantom::scene::Mesh& mesh) {
+    std::ofstream out(path);
+    for (const auto& p : mesh.positions) out << "v " << p.x << " " << p.y << " " << p.z << "\n";
+    for (size_t t = 0; t < mesh.indices.size(); t += 3) {
+        out << "f " << mesh.indices[t] + 1 << " " << mesh.indices[t + 1] + 1 << " " << mesh.indices[t + 2] + 1 << "\n";
+    }
+}
+
+std::vector<char> bytesOf(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(PhantomBake, ShardsMergeBitIdenticalAndThreadsDoNotMatter) {
+    const auto dir = freshDirectory("bake-shards");
+    const std::string mesh = "'" PHANTOM_SHARED_MESH "'";
+    ASSERT_EQ(runProgram(PHANTOM_BAKE_PATH, mesh + " --out whole.bake --samples 64 --threads 1", dir).exitCode, 0);
+    ASSERT_EQ(runProgram(PHANTOM_BAKE_PATH, mesh + " --out threads.bake --samples 64 --threads 3", dir).exitCode, 0);
+    EXPECT_EQ(bytesOf(dir / "whole.bake"), bytesOf(dir / "threads.bake"));
+    for (int i = 0; i < 3; ++i) {
+        ASSERT_EQ(runProgram(PHANTOM_BAKE_PATH, mesh + " --samples 64 --shard " + std::to_string(i) + "/3 --out s" +
+                                                    std::to_string(i) + ".bake",
+                             dir)
+                      .exitCode,
+                  0);
+    }
+    auto merge = runProgram(PHANTOM_BAKE_PATH, "merge s1.bake s2.bake s0.bake --out merged.bake", dir);
+    ASSERT_EQ(merge.exitCode, 0) << merge.output;
+    EXPECT_EQ(bytesOf(dir / "merged.bake"), bytesOf(dir / "whole.bake"));
+    auto info = runProgram(PHANTOM_BAKE_PATH, "info merged.bake", dir);
+    EXPECT_EQ(info.exitCode, 0);
+    EXPECT_NE(info.output.find("transfer: shadowed"), std::string::npos) << info.output;
+    EXPECT_NE(runProgram(PHANTOM_BAKE_PATH, "merge s0.bake s2.bake --out gap.bake", dir).exitCode, 0);
+    EXPECT_FALSE(std::filesystem::exists(dir / "gap.bake"));
+}
+
+TEST(PhantomBake, ReceiverRatioUnderASphereMatchesTheAnalyticCap) {
+    const auto dir = freshDirectory("bake-receiver");
+    writeObj(dir / "plane.obj", phantom::testing::makeGrid(2.0f, 8, 0.0f));
+    writeObj(dir / "ball.obj", phantom::testing::makeSphere({0, 1, 0}, 0.5f, 24, 48));
+    auto run = runProgram(PHANTOM_BAKE_PATH, "ball.obj --receiver plane.obj --samples 16384 --out ratios.bake", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const phantom::bake::BakeFile file = phantom::bake::readBakeFile(dir / "ratios.bake");
+    EXPECT_EQ(file.header.kind, 1u);
+    EXPECT_EQ(file.header.floatsPerVertex, 19u);
+    // Below the centre the sphere hides a cap of half-angle a (sin a = 1/2) about the normal:
+    // the ratio of cosine-weighted visibility is 1 - sin^2 a = 0.75. Far corners are unshadowed.
+    const size_t centre = 4 * 9 + 4;
+    EXPECT_NEAR(file.payload[centre * 19], 0.75f, 3e-3f);
+    EXPECT_GT(file.payload[0], 0.97f);
+    for (size_t v = 0; v < file.header.vertexCount; ++v) {
+        EXPECT_GE(file.payload[v * 19], 0.0f);
+        EXPECT_LE(file.payload[v * 19], 1.0f);
+    }
+}
+
+TEST(PhantomBake, BadMeshesAndSettingsAreClearErrors) {
+    const auto dir = freshDirectory("bake-bad");
+    {
+        std::ofstream(dir / "broken.obj") << "v 0 0 0\nv 1 0 0\nf 1 2 7\nthis is not obj\n";
+        std::ofstream(dir / "empty.obj") << "# nothing\n";
+    }
+    auto missing = runProgram(PHANTOM_BAKE_PATH, "nowhere.obj --out x.bake", dir);
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_NE(missing.output.find("nowhere.obj"), std::string::npos) << missing.output;
+    auto broken = runProgram(PHANTOM_BAKE_PATH, "broken.obj --out x.bake", dir);
+    EXPECT_EQ(broken.exitCode, 1) << broken.output;
+    EXPECT_NE(broken.output.find("broken.obj"), std::string::npos) << broken.output;
+    auto empty = runProgram(PHANTOM_BAKE_PATH, "empty.obj --out x.bake", dir);
+    EXPECT_EQ(empty.exitCode, 1) << empty.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.bake"));
+    EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, "'" PHANTOM_SHARED_MESH "' --out x.bake --shard 3/3", dir).exitCode, 2);
+    EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, "'" PHANTOM_SHARED_MESH "' --out x.bake --transfer ambient", dir).exitCode, 2);
+    auto corrupt = runProgram(PHANTOM_BAKE_PATH, "info broken.obj", dir);
+    EXPECT_EQ(corrupt.exitCode, 1);
+    EXPECT_NE(corrupt.output.find("is not a phantom bake file"), std::string::npos) << corrupt.output;
 }
 
 }  // namespace
