@@ -16,15 +16,18 @@ add_executable(phantom-conformance
   phantom-conformance/case_aliasing.cpp
   phantom-conformance/case_async_vertex.cpp
   phantom-conformance/case_frames_in_flight.cpp
+  phantom-conformance/case_list.cpp
   phantom-conformance/case_passes.cpp
+  phantom-conformance/case_receiver_shadow.cpp
+  phantom-conformance/case_sh_vertex_lighting.cpp
   phantom-conformance/case_triangle_coverage.cpp
   phantom-conformance/case_two_sided_stencil.cpp
   phantom-conformance/case_validation_catches.cpp
-  phantom-conformance/foundation_cases.cpp
   phantom-conformance/main.cpp
   phantom-conformance/reference_raster.cpp
   phantom-conformance/run_one_frame.cpp)
-target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib)
+target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib phantom_bake phantom_sh)
+target_compile_definitions(phantom-conformance PRIVATE PHANTOM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 add_executable(phantom-bake
   phantom-bake/bake_command.cpp

@@ -31,6 +31,7 @@ if(NOT PHANTOM_CORE_ONLY)
   add_library(phantom_sh STATIC
     sh/basis.cpp
     sh/irradiance.cpp
+    sh/lighting_order.cpp
     sh/probe.cpp
     sh/probe_io.cpp
     sh/quadrature.cpp

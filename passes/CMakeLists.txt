@@ -4,5 +4,7 @@ add_library(phantom_passes STATIC
   camera_upload.cpp
   composite.cpp
   readback.cpp
+  receiver_shadow.cpp
+  sh_vertex_lighting.cpp
   spin_triangle.cpp)
 target_link_libraries(phantom_passes PUBLIC phantom_graph_exec phantom_vk glm::glm)

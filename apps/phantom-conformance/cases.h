@@ -1,4 +1,4 @@
-// The foundation cases, one file each.
+// The conformance cases, one file each.
 #pragma once
 
 #include "apps/phantom-conformance/conformance_case.h"
@@ -15,5 +15,8 @@ CaseResult runAliasedTransients(vk::Context& context);
 CaseResult runFramesInFlight(vk::Context& context);
 CaseResult runTwoSidedStencil(vk::Context& context);
 CaseResult runValidationCatchesAMissingBarrier(vk::Context& context);
+
+CaseResult runShVertexLightingBunny(vk::Context& context);
+CaseResult runReceiverShadowAttenuation(vk::Context& context);
 
 }  // namespace phantom::conformance

@@ -6,6 +6,7 @@
 #include "engine/graph/execute.h"
 #include "engine/vk/context.h"
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,6 +27,11 @@ struct ConformanceCase {
 };
 
 std::vector<ConformanceCase> foundationCases();
+std::vector<ConformanceCase> environmentLightingCases();
+
+// Where cases find their data (meshes, probes): --data, by default the source tree's tests/data.
+const std::filesystem::path& caseDataDirectory();
+void setCaseDataDirectory(const std::filesystem::path& directory);
 
 // Compiles `graph`, runs it for one frame (after `bind` binds the imports) and waits for it.
 graph::CompiledGraph runOneFrame(vk::Context& context, graph::GraphDecl graph,

@@ -91,8 +91,12 @@ int main(int argc, char** argv) {
     app.add_option("--junit", junitPath, "also write the results as JUnit XML");
     app.add_option("--case", filter, "run only the cases whose name matches this regular expression");
     app.add_flag("--list", list, "list the cases and exit");
+    std::string data = conformance::caseDataDirectory().string();
+    app.add_option("--data", data, "directory of the cases' meshes and probes")->check(CLI::ExistingDirectory);
     return apps::runMain(app, argc, argv, [&] {
+        conformance::setCaseDataDirectory(data);
         std::vector<conformance::ConformanceCase> cases = conformance::foundationCases();
+        for (auto& c : conformance::environmentLightingCases()) cases.push_back(std::move(c));
         if (list) {
             for (const auto& c : cases) std::printf("%s\n", c.name.c_str());
             return 0;

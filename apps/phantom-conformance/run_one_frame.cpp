@@ -15,6 +15,13 @@ graph::CompiledGraph runOneFrame(vk::Context& context, graph::GraphDecl graph,
     return executor.compiled();
 }
 
+namespace {
+std::filesystem::path gDataDirectory = PHANTOM_DEFAULT_DATA_DIR;
+}
+
+const std::filesystem::path& caseDataDirectory() { return gDataDirectory; }
+void setCaseDataDirectory(const std::filesystem::path& directory) { gDataDirectory = directory; }
+
 graph::ImportDesc readbackImport() {
     graph::ImportDesc import;
     import.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;

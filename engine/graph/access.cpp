@@ -15,7 +15,7 @@ struct Entry {
 };
 
 // One row per Access, in enum order (checked below).
-constexpr std::array<Entry, 17> kTable{{
+constexpr std::array<Entry, 18> kTable{{
     {Access::ColorAttachment, "color-attachment",
      {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -59,6 +59,10 @@ constexpr std::array<Entry, 17> kTable{{
      {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
       VK_IMAGE_LAYOUT_GENERAL, true, kQueueCompute, VK_IMAGE_USAGE_STORAGE_BIT,
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, true}},
+    {Access::StorageReadGraphics, "storage-read-graphics",
+     {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+      VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, false, kQueueGraphics, VK_IMAGE_USAGE_STORAGE_BIT,
       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, true}},
     {Access::UniformGraphics, "uniform-graphics",
      {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

@@ -23,6 +23,7 @@ enum class Access : uint8_t {
     StorageReadCompute,
     StorageWriteCompute,
     StorageReadWriteCompute,
+    StorageReadGraphics,     // storage buffer or image read in the vertex or fragment stage
     UniformGraphics,
     UniformCompute,
     VertexBuffer,

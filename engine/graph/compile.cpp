@@ -61,6 +61,7 @@ VkFormatFeatureFlags2 requiredFormatFeature(Access access) {
         case Access::SampledVertex:
         case Access::SampledCompute: return VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT;
         case Access::StorageReadCompute:
+        case Access::StorageReadGraphics:
         case Access::StorageWriteCompute:
         case Access::StorageReadWriteCompute: return VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT;
         case Access::TransferSrc: return VK_FORMAT_FEATURE_2_TRANSFER_SRC_BIT;

@@ -34,7 +34,8 @@ uint32_t formatBytes(VkFormat format) {
         case VK_FORMAT_R32G32_SFLOAT: return 8;
         case VK_FORMAT_R32G32B32_SFLOAT: return 12;
         case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-        case VK_FORMAT_R8G8B8A8_UNORM: return 4;
+        case VK_FORMAT_R8G8B8A8_UNORM:
+        case VK_FORMAT_R32_UINT: return 4;
         default: throw Error("vertex attribute format " + std::to_string(format) + " is not supported",
                              VK_ERROR_FORMAT_NOT_SUPPORTED);
     }
@@ -139,10 +140,13 @@ Pipeline::Pipeline(const Context& context, const PipelineLayout& layout, const G
         blend.colorWriteMask = desc.colorWrites ? (VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT)
                                                 : 0;
-        if (desc.additiveBlend) {
+        if (desc.blend != GraphicsPipelineDesc::Blend::Opaque) {
+            const bool multiply = desc.blend == GraphicsPipelineDesc::Blend::Multiply;
             blend.blendEnable = VK_TRUE;
-            blend.srcColorBlendFactor = blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
-            blend.srcAlphaBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+            blend.srcColorBlendFactor = multiply ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;
+            blend.dstColorBlendFactor = multiply ? VK_BLEND_FACTOR_ZERO : VK_BLEND_FACTOR_ONE;
+            blend.srcAlphaBlendFactor = multiply ? VK_BLEND_FACTOR_ZERO : VK_BLEND_FACTOR_ONE;
+            blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
             blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_ADD;
         }
     }

@@ -62,7 +62,7 @@ struct GraphicsPipelineDesc {
     VkStencilOpState stencilBack{};
     std::vector<VkFormat> colorFormats;
     bool colorWrites = true;
-    bool additiveBlend = false;
+    enum class Blend { Opaque, Additive, Multiply } blend = Blend::Opaque;  // Multiply: destination x source
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     VkFormat stencilFormat = VK_FORMAT_UNDEFINED;
     uint32_t viewMask = 0;

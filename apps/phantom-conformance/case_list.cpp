@@ -13,4 +13,11 @@ std::vector<ConformanceCase> foundationCases() {
     };
 }
 
+std::vector<ConformanceCase> environmentLightingCases() {
+    return {
+        {"sh_vertex_lighting_bunny", runShVertexLightingBunny, false},
+        {"receiver_shadow_attenuation", runReceiverShadowAttenuation, false},
+    };
+}
+
 }  // namespace phantom::conformance

@@ -1,0 +1,39 @@
+// The paper's phantom shadows under environment light: camera pixels covered by a baked receiver
+// (a real surface's phantom) are multiplied by the interpolated ratio of its irradiance with the
+// virtual object to without it, under the current probe.
+//   reads:  receiver positions (vertex buffer), indices, the receiver bake (storage buffer),
+//           the probe's SH coefficients (storage buffer)
+//   writes: the colour target, by multiplicative blending (destination x ratio)
+//   records: one draw per receiver
+#pragma once
+
+#include "engine/graph/builder.h"
+#include "engine/vk/pipelines.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+
+namespace phantom::passes {
+
+struct Receiver {
+    graph::ResourceRef positions;
+    std::optional<graph::ResourceRef> indices;
+    graph::ResourceRef bake;  // 1 + 2 x coefficients floats per vertex (phantom-bake --receiver)
+    uint32_t vertexCount = 0;
+    uint32_t indexCount = 0;
+    uint32_t bakedBands = 0;
+};
+
+class ReceiverShadowPass {
+public:
+    ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat);
+    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
+                           graph::ResourceRef lighting, const glm::mat4& transform, uint32_t bands);
+
+private:
+    vk::PipelineLayout layout_;
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace phantom::passes

@@ -1,0 +1,77 @@
+#include "passes/sh_vertex_lighting.h"
+
+#include "engine/graph/execute.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace phantom::passes {
+
+using namespace phantom::graph;
+
+namespace {
+
+struct Push {
+    glm::mat4 transform;
+    glm::vec4 albedo;
+    uint32_t bands;
+    uint32_t stride;
+};
+
+vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat, VkPrimitiveTopology topology) {
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "sh_vertex_lighting.vert";
+    desc.fragmentShader = "vertex_color.frag";
+    desc.vertexInput = {4 * sizeof(float), {VK_FORMAT_R32G32B32A32_SFLOAT}};
+    desc.topology = topology;
+    desc.colorFormats = {colorFormat};
+    desc.depthFormat = depthFormat;
+    desc.depthTest = desc.depthWrite = depthFormat != VK_FORMAT_UNDEFINED;
+    return desc;
+}
+
+}  // namespace
+
+ShVertexLightingPass::ShVertexLightingPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
+                                           VkPrimitiveTopology topology)
+    : layout_(context,
+              {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
+              sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "sh_vertex_lighting.layout"),
+      pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat, topology), "sh_vertex_lighting") {}
+
+ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, const ShObject& object,
+                                      ResourceRef lighting, const ShDraw& draw, LoadOp load, const std::string& name) {
+    if (draw.bands < 1 || draw.bands > object.bakedBands) {
+        throw std::invalid_argument("SH lighting order " + std::to_string(draw.bands) + " is outside 1.." +
+                                    std::to_string(object.bakedBands) + " (the baked order)");
+    }
+    graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        pass.read(object.positions, Access::VertexBuffer);
+        if (object.indices) pass.read(*object.indices, Access::IndexBuffer);
+        pass.read(object.transfer, Access::StorageReadGraphics);
+        pass.read(lighting, Access::StorageReadGraphics);
+        target = pass.write(target, Access::ColorAttachment, load, ClearValue{{0, 0, 0, 1}});
+        return [this, object, lighting = lighting.id, draw](PassContext& ctx) {
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vk::DescriptorPush()
+                .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer.id))
+                .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
+                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+            const Push push{draw.transform, glm::vec4(draw.albedo, 1.0f), draw.bands, object.transferStride};
+            vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+            VkBuffer positions = ctx.buffer(object.positions.id);
+            VkDeviceSize offset = 0;
+            vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &positions, &offset);
+            if (object.indices) {
+                vkCmdBindIndexBuffer(ctx.cmd, ctx.buffer(object.indices->id), 0, VK_INDEX_TYPE_UINT32);
+                vkCmdDrawIndexed(ctx.cmd, object.indexCount, 1, 0, 0, 0);
+            } else {
+                vkCmdDraw(ctx.cmd, object.vertexCount, 1, 0, 0);
+            }
+        };
+    });
+    return target;
+}
+
+}  // namespace phantom::passes

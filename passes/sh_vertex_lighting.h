@@ -1,0 +1,49 @@
+// Environment lighting of virtual objects by precomputed radiance transfer (Sloan et al. 2002):
+// in the vertex stage, irradiance = transfer . lighting per channel; radiance = albedo / pi x that.
+//   reads:  positions (vertex buffer), indices (index buffer, optional), the object's transfer
+//           (storage buffer, from phantom-bake), the probe's SH coefficients (storage buffer, rgb in
+//           vec4 per coefficient)
+//   writes: the colour target (and tests against depth when the pass was made with a depth format)
+//   records: one draw per object, with the lighting order pushed as a constant (any order up to the
+//           baked one: the speed/accuracy knob)
+#pragma once
+
+#include "engine/graph/builder.h"
+#include "engine/vk/pipelines.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+
+namespace phantom::passes {
+
+struct ShObject {
+    graph::ResourceRef positions;  // vec4 per vertex
+    std::optional<graph::ResourceRef> indices;  // uint32
+    graph::ResourceRef transfer;
+    uint32_t vertexCount = 0;
+    uint32_t indexCount = 0;
+    uint32_t transferStride = 0;  // floats per vertex (the baked order squared)
+    uint32_t bakedBands = 0;
+};
+
+struct ShDraw {
+    glm::mat4 transform{1.0f};
+    glm::vec3 albedo{1.0f};
+    uint32_t bands = 3;  // lighting order used now, at most the baked one
+};
+
+class ShVertexLightingPass {
+public:
+    ShVertexLightingPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
+                         VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const ShObject& object,
+                           graph::ResourceRef lighting, const ShDraw& draw,
+                           graph::LoadOp load = graph::LoadOp::Load, const std::string& name = "sh_vertex_lighting");
+
+private:
+    vk::PipelineLayout layout_;
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace phantom::passes
