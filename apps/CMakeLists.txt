@@ -19,6 +19,7 @@ add_executable(phantom-conformance
   phantom-conformance/case_list.cpp
   phantom-conformance/case_passes.cpp
   phantom-conformance/case_receiver_shadow.cpp
+  phantom-conformance/case_sh_projection.cpp
   phantom-conformance/case_sh_vertex_lighting.cpp
   phantom-conformance/case_triangle_coverage.cpp
   phantom-conformance/case_two_sided_stencil.cpp

@@ -15,6 +15,7 @@ add_library(phantom_vk STATIC
   vk/context.cpp
   vk/debug.cpp
   vk/memory.cpp
+  vk/one_shot.cpp
   vk/pipelines.cpp
   vk/resources.cpp
   vk/timestamps.cpp)

@@ -5,6 +5,7 @@ add_library(phantom_passes STATIC
   composite.cpp
   readback.cpp
   receiver_shadow.cpp
+  sh_projection.cpp
   sh_vertex_lighting.cpp
   spin_triangle.cpp)
 target_link_libraries(phantom_passes PUBLIC phantom_graph_exec phantom_vk glm::glm)

@@ -17,6 +17,7 @@ std::vector<ConformanceCase> environmentLightingCases() {
     return {
         {"sh_vertex_lighting_bunny", runShVertexLightingBunny, false},
         {"receiver_shadow_attenuation", runReceiverShadowAttenuation, false},
+        {"sh_projection_gpu_matches_cpu", runShProjectionGpuMatchesCpu, false},
     };
 }
 

@@ -18,5 +18,6 @@ CaseResult runValidationCatchesAMissingBarrier(vk::Context& context);
 
 CaseResult runShVertexLightingBunny(vk::Context& context);
 CaseResult runReceiverShadowAttenuation(vk::Context& context);
+CaseResult runShProjectionGpuMatchesCpu(vk::Context& context);
 
 }  // namespace phantom::conformance

@@ -1,0 +1,16 @@
+// One-off uploads outside the frame graph (textures and probes loaded once at start-up): record,
+// submit, wait. Not for per-frame data, which goes through the graph's passes.
+#pragma once
+
+#include "engine/vk/resources.h"
+
+#include <span>
+
+namespace phantom::vk {
+
+// Copies `bytes` (tightly packed rows of the image's format, layer 0, mip 0) into `image` and leaves
+// it in `finalLayout`, visible to `consumerStages`. Blocks until the copy has completed.
+void uploadImageOnce(const Context& context, const Image& image, std::span<const std::byte> bytes,
+                     VkImageLayout finalLayout, VkPipelineStageFlags2 consumerStages);
+
+}  // namespace phantom::vk
