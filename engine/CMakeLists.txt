@@ -39,6 +39,10 @@ if(NOT PHANTOM_CORE_ONLY)
     sh/rotation.cpp)
   target_include_directories(phantom_sh PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_sh PUBLIC glm::glm OpenEXR::OpenEXR PRIVATE PkgConfig::STB)
+
+  # CPU references of what the passes compute (tests and accuracy figures).
+  add_library(phantom_reference STATIC reference/irradiance_reference.cpp)
+  target_link_libraries(phantom_reference PUBLIC phantom_sh)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)

@@ -31,7 +31,7 @@ add_executable(phantom_sh_tests
   sh/probe_data_test.cpp
   sh/projection_test.cpp
   sh/rotation_irradiance_test.cpp)
-target_link_libraries(phantom_sh_tests PRIVATE phantom_sh GTest::gtest_main)
+target_link_libraries(phantom_sh_tests PRIVATE phantom_sh phantom_reference GTest::gtest_main)
 target_compile_definitions(phantom_sh_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_sh_tests DISCOVERY_TIMEOUT 60)
 

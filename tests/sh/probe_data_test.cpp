@@ -1,6 +1,7 @@
 // Real probes (tests/data/hdr, copied from ../shared/data): irradiance from nine coefficients
 // against the brute-force integral of the probe, the lat-long and cube versions of one scene, and
 // bad files.
+#include "engine/reference/irradiance_reference.h"
 #include "engine/sh/irradiance.h"
 #include "engine/sh/probe_io.h"
 
@@ -21,34 +22,12 @@ struct IrradianceError {
     double mean = 0, max = 0;
 };
 
-std::vector<glm::dvec3> spreadNormals(int count) {
-    std::vector<glm::dvec3> normals;
-    for (int i = 0; i < count; ++i) {
-        const double z = 1 - (i + 0.5) * 2.0 / count, ring = std::sqrt(1 - z * z), phi = i * 2.399963229728653;
-        normals.push_back({ring * std::cos(phi), ring * std::sin(phi), z});
-    }
-    return normals;
-}
-
-// The reference: sum over texels of L(w) max(0, n . w) dw (green channel).
-std::vector<double> bruteForceIrradiance(const Probe& probe, const std::vector<glm::dvec3>& normals) {
-    std::vector<double> result(normals.size(), 0.0);
-    forEachTexel(probe, [&](uint32_t x, uint32_t y, const glm::dvec3& w, double dw) {
-        const double radiance = probe.pixel(x, y).g * dw;
-        for (size_t i = 0; i < normals.size(); ++i) {
-            const double c = normals[i].x * w.x + normals[i].y * w.y + normals[i].z * w.z;
-            if (c > 0) result[i] += radiance * c;
-        }
-    });
-    return result;
-}
-
 IrradianceError irradianceError(const Probe& probe, const std::optional<DirectionalLight>& sun, int bands,
-                                const std::vector<glm::dvec3>& normals, const std::vector<double>& reference) {
+                                const std::vector<glm::dvec3>& normals, const std::vector<double>& truth) {
     const ShRgb e = convolveClampedCosine(project(probe, bands));
     IrradianceError error;
     for (size_t i = 0; i < normals.size(); ++i) {
-        const double relative = std::abs(irradiance(e, sun, normals[i]).y - reference[i]) / reference[i];
+        const double relative = std::abs(irradiance(e, sun, normals[i]).y - truth[i]) / truth[i];
         error.mean += relative / static_cast<double>(normals.size());
         error.max = std::max(error.max, relative);
     }
@@ -66,15 +45,15 @@ TEST(ProbeData, IrradianceAgainstTheBruteForceIntegral) {
     // extracting the sun restores nine coefficients, and 64 coefficients converge on both.
     const ProbeBounds bounds[] = {{"probulator_uffizi.hdr", {0.09, 0.55}, {0.09, 0.55}, {0.010, 0.08}},
                                   {"openexr_KernerEnvLatLong.exr", {0.06, 0.30}, {0.016, 0.08}, {0.015, 0.11}}};
-    const std::vector<glm::dvec3> normals = spreadNormals(200);
+    const std::vector<glm::dvec3> normals = reference::spreadNormals(200);
     for (const ProbeBounds& bound : bounds) {
         const Probe original = loadProbe(kData / bound.name);
-        const std::vector<double> reference = bruteForceIrradiance(original, normals);
-        const IrradianceError nine = irradianceError(original, std::nullopt, 3, normals, reference);
-        const IrradianceError sixtyFour = irradianceError(original, std::nullopt, 8, normals, reference);
+        const std::vector<double> truth = reference::bruteForceIrradiance(original, normals);
+        const IrradianceError nine = irradianceError(original, std::nullopt, 3, normals, truth);
+        const IrradianceError sixtyFour = irradianceError(original, std::nullopt, 8, normals, truth);
         Probe withoutSun = original;
         const std::optional<DirectionalLight> sun = extractSun(withoutSun, 200.0);
-        const IrradianceError split = irradianceError(withoutSun, sun, 3, normals, reference);
+        const IrradianceError split = irradianceError(withoutSun, sun, 3, normals, truth);
         std::printf("%s: relative irradiance error, 9 coefficients mean %.2f%% max %.2f%%; 9 + extracted sun (%zu px) "
                     "mean %.2f%% max %.2f%%; 64 coefficients mean %.2f%% max %.2f%%\n",
                     bound.name, 100 * nine.mean, 100 * nine.max, sun ? sun->pixels : 0, 100 * split.mean,

@@ -1,0 +1,123 @@
+// The speed/accuracy study of environment lighting, printed as Markdown tables:
+//  - irradiance error against the brute-force integral of each probe (engine/reference) for
+//    orders 1..8, with and without sun extraction, and the projection time of each order;
+//  - transfer error against Funk-Hecke's analytic value (unshadowed unit sphere) for 64..4096
+//    samples per vertex, stratified and random, with the bake time.
+#include "engine/bake/transfer_bake.h"
+#include "engine/reference/irradiance_reference.h"
+#include "engine/sh/basis.h"
+#include "engine/sh/irradiance.h"
+#include "engine/sh/probe_io.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace {
+
+using namespace phantom;
+using Clock = std::chrono::steady_clock;
+
+double milliseconds(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void irradianceTable(const char* name) {
+    const sh::Probe probe = sh::loadProbe(std::string(PHANTOM_BENCH_DATA "/hdr/") + name);
+    const std::vector<glm::dvec3> normals = reference::spreadNormals(200);
+    const std::vector<double> truth = reference::bruteForceIrradiance(probe, normals);
+    sh::Probe withoutSun = probe;
+    const std::optional<sh::DirectionalLight> sun = sh::extractSun(withoutSun, 200.0);
+    std::printf("\n### %s: irradiance error against the brute-force integral (200 normals)\n\n", name);
+    std::printf("| order | coefficients | mean | max | mean, sun extracted | max, sun extracted | CPU projection ms |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (int bands = 1; bands <= 8; ++bands) {
+        const auto start = Clock::now();
+        const sh::ShRgb plain = sh::convolveClampedCosine(sh::project(probe, bands));
+        const double ms = milliseconds(start);
+        const sh::ShRgb split = sh::convolveClampedCosine(sh::project(withoutSun, bands));
+        double mean = 0, max = 0, meanSplit = 0, maxSplit = 0;
+        for (size_t i = 0; i < normals.size(); ++i) {
+            const double e = std::abs(sh::irradiance(plain, std::nullopt, normals[i]).y - truth[i]) / truth[i];
+            const double s = std::abs(sh::irradiance(split, sun, normals[i]).y - truth[i]) / truth[i];
+            mean += e / static_cast<double>(normals.size());
+            meanSplit += s / static_cast<double>(normals.size());
+            max = std::max(max, e);
+            maxSplit = std::max(maxSplit, s);
+        }
+        std::printf("| %d | %d | %.2f%% | %.2f%% | ", bands, bands * bands, 100 * mean, 100 * max);
+        if (sun) {
+            std::printf("%.2f%% | %.2f%% | ", 100 * meanSplit, 100 * maxSplit);
+        } else {
+            std::printf("no sun | no sun | ");
+        }
+        std::printf("%.1f |\n", ms);
+    }
+}
+
+scene::Mesh unitSphere() {
+    scene::Mesh mesh;
+    const int rings = 8, segments = 16;
+    for (int i = 0; i <= rings; ++i) {
+        for (int j = 0; j < segments; ++j) {
+            const double t = std::numbers::pi * i / rings, p = 2 * std::numbers::pi * j / segments;
+            const glm::vec3 n(static_cast<float>(std::sin(t) * std::cos(p)), static_cast<float>(std::cos(t)),
+                              static_cast<float>(std::sin(t) * std::sin(p)));
+            mesh.positions.push_back(n);
+            mesh.normals.push_back(n);
+        }
+    }
+    for (int i = 0; i < rings; ++i) {
+        for (int j = 0; j < segments; ++j) {
+            const auto a = static_cast<uint32_t>(i * segments + j), b = static_cast<uint32_t>(i * segments + (j + 1) % segments);
+            mesh.indices.insert(mesh.indices.end(), {a, a + segments, b, b, a + segments, b + segments});
+        }
+    }
+    return mesh;
+}
+
+void samplesTable() {
+    const scene::Mesh sphere = unitSphere();
+    const int order = 3;
+    std::printf("\n### Transfer error against Funk-Hecke (unshadowed unit sphere, order 3, RMS over vertices and coefficients)\n\n");
+    std::printf("| samples | stratified RMS | stratified ms | random RMS | random ms |\n|---|---|---|---|---|\n");
+    for (uint32_t samples : {64u, 256u, 1024u, 4096u}) {
+        std::printf("| %u", samples);
+        for (bake::Sampler sampler : {bake::Sampler::Stratified, bake::Sampler::Random}) {
+            bake::BakeOptions options;
+            options.transfer = bake::TransferKind::Unshadowed;
+            options.order = order;
+            options.samples = samples;
+            options.sampler = sampler;
+            options.threads = 1;
+            const auto start = Clock::now();
+            const std::vector<float> t = bake::bakeTransfer(sphere, {&sphere}, options, 0, sphere.positions.size());
+            const double ms = milliseconds(start);
+            std::vector<double> y(9);
+            double sum = 0;
+            for (size_t v = 0; v < sphere.positions.size(); ++v) {
+                sh::evaluateBasis(order, glm::dvec3(sphere.normals[v]), y);
+                for (int l = 0; l < order; ++l) {
+                    for (int m = -l; m <= l; ++m) {
+                        const size_t c = sh::coefficientIndex(l, m);
+                        const double e = t[v * 9 + c] - sh::clampedCosineBand(l) * y[c];
+                        sum += e * e;
+                    }
+                }
+            }
+            std::printf(" | %.2e | %.1f", std::sqrt(sum / static_cast<double>(t.size())), ms);
+        }
+        std::printf(" |\n");
+    }
+}
+
+}  // namespace
+
+int main() {
+    std::printf("## Environment lighting: speed against accuracy\n\nGenerated by `bench/run` (build/bench/phantom_sh_study).\n");
+    irradianceTable("openexr_KernerEnvLatLong.exr");
+    irradianceTable("probulator_uffizi.hdr");
+    samplesTable();
+    return 0;
+}
