@@ -54,6 +54,34 @@ void irradianceTable(const char* name) {
         }
         std::printf("%.1f |\n", ms);
     }
+
+    // Ringing control at 9 coefficients: windows against sun extraction. Ringing shows as the
+    // lowest irradiance of all normals going below zero.
+    std::printf("\n| 9 coefficients | mean | max | lowest irradiance / mean irradiance |\n|---|---|---|---|\n");
+    double meanTruth = 0;
+    for (double t : truth) meanTruth += t / static_cast<double>(truth.size());
+    struct Variant {
+        const char* name;
+        sh::Window window;
+        bool extractSun;
+    };
+    for (const Variant& variant : {Variant{"no window", sh::Window::None, false}, Variant{"Hann window", sh::Window::Hann, false},
+                                   Variant{"Lanczos window", sh::Window::Lanczos, false},
+                                   Variant{"sun extracted", sh::Window::None, true}}) {
+        if (variant.extractSun && !sun) continue;
+        const sh::Probe& source = variant.extractSun ? withoutSun : probe;
+        const sh::ShRgb e = sh::convolveClampedCosine(sh::applyWindow(sh::project(source, 3), variant.window));
+        const std::optional<sh::DirectionalLight> light = variant.extractSun ? sun : std::nullopt;
+        double mean = 0, max = 0, lowest = 1e300;
+        for (size_t i = 0; i < normals.size(); ++i) {
+            const double value = sh::irradiance(e, light, normals[i]).y;
+            const double err = std::abs(value - truth[i]) / truth[i];
+            mean += err / static_cast<double>(normals.size());
+            max = std::max(max, err);
+            lowest = std::min(lowest, value);
+        }
+        std::printf("| %s | %.2f%% | %.2f%% | %.3f |\n", variant.name, 100 * mean, 100 * max, lowest / meanTruth);
+    }
 }
 
 scene::Mesh unitSphere() {

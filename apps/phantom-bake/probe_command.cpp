@@ -16,6 +16,7 @@ const char* layoutName(sh::ProbeLayout layout) {
         case sh::ProbeLayout::LatLong: return "latlong";
         case sh::ProbeLayout::AngularMap: return "angular";
         case sh::ProbeLayout::CubeStrip: return "cube-strip";
+        case sh::ProbeLayout::CubeCross: return "cube-cross";
     }
     return "?";
 }

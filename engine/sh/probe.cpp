@@ -102,6 +102,40 @@ void forEachCube(const Probe& probe, const std::function<void(uint32_t, uint32_t
     }
 }
 
+// The horizontal cross: a 4 x 3 grid of faces; each face has its centre direction, the direction
+// its image-right points to and the direction its image-up points to. Across the middle row the
+// faces follow the lat-long map's left-to-right order, so every seam that touches in the image
+// touches on the cube.
+struct CrossFace {
+    int column, row;
+    glm::dvec3 centre, right, up;
+};
+constexpr CrossFace kCrossFaces[6] = {
+    {0, 1, {1, 0, 0}, {0, 0, 1}, {0, 1, 0}},    // +X
+    {1, 1, {0, 0, 1}, {-1, 0, 0}, {0, 1, 0}},   // +Z
+    {2, 1, {-1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  // -X
+    {3, 1, {0, 0, -1}, {1, 0, 0}, {0, 1, 0}},   // -Z
+    {1, 0, {0, 1, 0}, {-1, 0, 0}, {0, 0, -1}},  // +Y
+    {1, 2, {0, -1, 0}, {-1, 0, 0}, {0, 0, 1}},  // -Y
+};
+
+void forEachCross(const Probe& probe, const std::function<void(uint32_t, uint32_t, const glm::dvec3&, double)>& visit) {
+    const uint32_t s = probe.width / 4;
+    const double step = 2.0 / s;
+    for (const CrossFace& face : kCrossFaces) {
+        for (uint32_t j = 0; j < s; ++j) {
+            const double q = 1.0 - step * (j + 0.5);
+            for (uint32_t i = 0; i < s; ++i) {
+                const double p = -1.0 + step * (i + 0.5);
+                const glm::dvec3 d = face.centre + face.right * p + face.up * q;
+                visit(static_cast<uint32_t>(face.column) * s + i, static_cast<uint32_t>(face.row) * s + j,
+                      d / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z),
+                      rectangleSolidAngle(p - step / 2, p + step / 2, q - step / 2, q + step / 2));
+            }
+        }
+    }
+}
+
 }  // namespace
 
 glm::dvec3 latLongDirection(double x, double y, uint32_t width, uint32_t height) {
@@ -117,6 +151,12 @@ void forEachTexel(const Probe& probe,
         case ProbeLayout::LatLong: forEachLatLong(probe, visit); break;
         case ProbeLayout::AngularMap: forEachAngular(probe, visit); break;
         case ProbeLayout::CubeStrip: forEachCube(probe, visit); break;
+        case ProbeLayout::CubeCross:
+            if (probe.width % 4 != 0 || probe.width / 4 * 3 != probe.height) {
+                throw std::invalid_argument("probe '" + probe.source + "' is not a 4:3 cross of square faces");
+            }
+            forEachCross(probe, visit);
+            break;
     }
 }
 

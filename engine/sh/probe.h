@@ -16,6 +16,8 @@ enum class ProbeLayout {
     LatLong,      // OpenEXR's latitude-longitude mapping (conventions.h)
     AngularMap,   // Debevec's angular map (probe.cpp): the centre looks along -z, the rim along +z
     CubeStrip,    // OpenEXR's cube map: faces +X, -X, +Y, -Y, +Z, -Z stacked top to bottom
+    CubeCross,    // the horizontal cross, 4 x 3 faces (probe.cpp): +X +Z -X -Z across, +Y above and
+                  // -Y below +Z, seen from inside like the lat-long map
 };
 
 struct Probe {

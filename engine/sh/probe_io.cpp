@@ -21,8 +21,9 @@ ProbeLayout layoutFromShape(const std::filesystem::path& path, uint32_t width, u
     if (width == 2 * height) return ProbeLayout::LatLong;
     if (width == height) return ProbeLayout::AngularMap;
     if (height == 6 * width) return ProbeLayout::CubeStrip;
+    if (width % 4 == 0 && 3 * width == 4 * height) return ProbeLayout::CubeCross;
     throw ProbeError("probe '" + path.string() + "' is " + std::to_string(width) + "x" + std::to_string(height) +
-                     ": not 2:1 (lat-long), 1:1 (angular map) or 1:6 (cube strip)");
+                     ": not 2:1 (lat-long), 1:1 (angular map), 1:6 (cube strip) or 4:3 (cube cross)");
 }
 
 Probe readExr(const std::filesystem::path& path) {

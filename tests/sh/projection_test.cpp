@@ -4,6 +4,7 @@
 #include "engine/sh/probe.h"
 
 #include <OpenEXR/ImfEnvmap.h>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,6 +44,8 @@ TEST(ProbeMapping, SolidAnglesSumToTheSphere) {
     Probe latLong{"", ProbeLayout::LatLong, 64, 32, {}};
     Probe cube{"", ProbeLayout::CubeStrip, 16, 96, {}};
     Probe angular{"", ProbeLayout::AngularMap, 128, 128, {}};
+    Probe cross{"", ProbeLayout::CubeCross, 64, 48, {}};
+    EXPECT_NEAR(totalSolidAngle(cross), 4 * kPi, 1e-12);
     EXPECT_NEAR(totalSolidAngle(latLong), 4 * kPi, 1e-12);
     EXPECT_NEAR(totalSolidAngle(cube), 4 * kPi, 1e-12);
     EXPECT_NEAR(totalSolidAngle(angular), 4 * kPi, 4 * kPi * 2e-3);  // the rim is sub-sampled
@@ -96,11 +99,46 @@ TEST(ProbeMapping, CubeStripAgreesWithOpenExr) {
     EXPECT_EQ(visited, size_t{size} * 6 * size);
 }
 
+TEST(ProbeMapping, CrossSeamsThatTouchInTheImageTouchOnTheCube) {
+    // Neighbouring pixels across a seam of the unfolded cube must look in neighbouring directions
+    // (about one pixel apart), and the centre face looks along +z with +y up, like the lat-long map.
+    const uint32_t s = 32;
+    Probe cross{"", ProbeLayout::CubeCross, 4 * s, 3 * s, {}};
+    std::vector<glm::dvec3> direction(size_t{4 * s} * 3 * s, glm::dvec3(0.0));
+    std::vector<bool> used(direction.size(), false);
+    forEachTexel(cross, [&](uint32_t x, uint32_t y, const glm::dvec3& d, double) {
+        direction[size_t{y} * 4 * s + x] = d;
+        used[size_t{y} * 4 * s + x] = true;
+    });
+    const double pixel = std::atan(2.0 / s);  // the largest angle one pixel spans
+    size_t seams = 0;
+    for (uint32_t y = 0; y < 3 * s; ++y) {
+        for (uint32_t x = 0; x + 1 < 4 * s; ++x) {
+            const size_t a = size_t{y} * 4 * s + x;
+            for (size_t b : {a + 1, a + 4 * s}) {
+                if (b >= direction.size() || !used[a] || !used[b]) continue;
+                const bool crossesSeam = (b == a + 1) ? (x + 1) % s == 0 : (y + 1) % s == 0;
+                if (!crossesSeam) continue;
+                const double angle = std::acos(std::min(1.0, glm::dot(direction[a], direction[b])));
+                EXPECT_LT(angle, 1.5 * pixel) << "seam at pixel (" << x << ", " << y << ")";
+                ++seams;
+            }
+        }
+    }
+    EXPECT_EQ(seams, size_t{5} * s);  // +X|+Z, +Z|-X, -X|-Z across; +Y/+Z and +Z/-Y down
+    const glm::dvec3 centre = direction[size_t{s + s / 2} * 4 * s + s + s / 2];
+    EXPECT_GT(centre.z, 0.99);
+    EXPECT_GT(direction[size_t{s} * 4 * s + s + s / 2].y, direction[size_t{2 * s - 1} * 4 * s + s + s / 2].y);
+}
+
 TEST(ShProjection, RecoversConstantClampedCosineAndSingleBasisFunctions) {
     const int bands = 8;
-    for (ProbeLayout layout : {ProbeLayout::LatLong, ProbeLayout::CubeStrip, ProbeLayout::AngularMap}) {
+    for (ProbeLayout layout : {ProbeLayout::LatLong, ProbeLayout::CubeStrip, ProbeLayout::CubeCross, ProbeLayout::AngularMap}) {
         const uint32_t w = layout == ProbeLayout::CubeStrip ? 128 : 512;
-        const uint32_t h = layout == ProbeLayout::LatLong ? 256 : layout == ProbeLayout::CubeStrip ? 768 : 512;
+        const uint32_t h = layout == ProbeLayout::LatLong    ? 256
+                           : layout == ProbeLayout::CubeStrip ? 768
+                           : layout == ProbeLayout::CubeCross ? 384
+                                                               : 512;
         const double tolerance = layout == ProbeLayout::AngularMap ? 2e-2 : 2e-3;
         // A constant 1: only L00 = sqrt(4 pi).
         ShRgb constant = project(synthesize(layout, w, h, [](const glm::dvec3&) { return glm::dvec3(1.0); }), bands);
@@ -129,8 +167,8 @@ TEST(ShProjection, RecoversConstantClampedCosineAndSingleBasisFunctions) {
         // Single basis functions up to band 7 come back as unit vectors.
         for (auto [l, m] : {std::pair{1, -1}, {2, 1}, {4, -3}, {5, 0}, {7, 7}, {7, -6}}) {
             const size_t index = coefficientIndex(l, m);
+            std::vector<double> y(coefficientCount(bands));
             ShRgb one = project(synthesize(layout, w, h, [&](const glm::dvec3& d) {
-                                    std::vector<double> y(coefficientCount(bands));
                                     evaluateBasis(bands, d, y);
                                     return glm::dvec3(y[index]);
                                 }),
