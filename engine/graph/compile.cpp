@@ -103,6 +103,38 @@ struct HazardState {
     std::array<Visible, kLaneCount> visible{};
 };
 
+std::array<LaneQueue, kLaneCount> assignLanes(const DeviceDesc& device) {
+    if (device.families.empty()) throw CompileError("device '" + device.name + "' has no queue families");
+    auto timestamps = [&](uint32_t family) { return device.families[family].timestampValidBits > 0; };
+    int graphics = -1, compute = -1, transfer = -1;
+    for (uint32_t f = 0; f < device.families.size(); ++f) {
+        const uint8_t caps = familyCaps(device.families[f]);
+        if (graphics < 0 && (caps & kQueueGraphics) && (caps & kQueueCompute)) graphics = static_cast<int>(f);
+        if (compute < 0 && (caps & kQueueCompute) && !(caps & kQueueGraphics)) compute = static_cast<int>(f);
+        if (transfer < 0 && caps == kQueueTransfer) transfer = static_cast<int>(f);
+    }
+    if (graphics < 0) {
+        throw CompileError("device '" + device.name + "' has no queue family with graphics and compute");
+    }
+    const auto g = static_cast<uint32_t>(graphics);
+    std::array<LaneQueue, kLaneCount> lanes{};
+    lanes[static_cast<size_t>(Lane::Graphics)] = {g, 0, timestamps(g)};
+    if (compute >= 0) {
+        const auto c = static_cast<uint32_t>(compute);
+        lanes[static_cast<size_t>(Lane::AsyncCompute)] = {c, 0, timestamps(c)};
+    } else {
+        const uint32_t queue = device.families[g].queueCount > 1 ? 1 : 0;
+        lanes[static_cast<size_t>(Lane::AsyncCompute)] = {g, queue, timestamps(g)};
+    }
+    if (transfer >= 0) {
+        const auto t = static_cast<uint32_t>(transfer);
+        lanes[static_cast<size_t>(Lane::Transfer)] = {t, 0, timestamps(t)};
+    } else {
+        lanes[static_cast<size_t>(Lane::Transfer)] = {g, 0, timestamps(g)};
+    }
+    return lanes;
+}
+
 class Compiler {
 public:
     Compiler(const GraphDecl& graph, const DeviceDesc& device) : graph_(graph), device_(device) {}
@@ -649,38 +681,6 @@ private:
 };
 
 }  // namespace
-
-std::array<LaneQueue, kLaneCount> assignLanes(const DeviceDesc& device) {
-    if (device.families.empty()) throw CompileError("device '" + device.name + "' has no queue families");
-    auto timestamps = [&](uint32_t family) { return device.families[family].timestampValidBits > 0; };
-    int graphics = -1, compute = -1, transfer = -1;
-    for (uint32_t f = 0; f < device.families.size(); ++f) {
-        const uint8_t caps = familyCaps(device.families[f]);
-        if (graphics < 0 && (caps & kQueueGraphics) && (caps & kQueueCompute)) graphics = static_cast<int>(f);
-        if (compute < 0 && (caps & kQueueCompute) && !(caps & kQueueGraphics)) compute = static_cast<int>(f);
-        if (transfer < 0 && caps == kQueueTransfer) transfer = static_cast<int>(f);
-    }
-    if (graphics < 0) {
-        throw CompileError("device '" + device.name + "' has no queue family with graphics and compute");
-    }
-    const auto g = static_cast<uint32_t>(graphics);
-    std::array<LaneQueue, kLaneCount> lanes{};
-    lanes[static_cast<size_t>(Lane::Graphics)] = {g, 0, timestamps(g)};
-    if (compute >= 0) {
-        const auto c = static_cast<uint32_t>(compute);
-        lanes[static_cast<size_t>(Lane::AsyncCompute)] = {c, 0, timestamps(c)};
-    } else {
-        const uint32_t queue = device.families[g].queueCount > 1 ? 1 : 0;
-        lanes[static_cast<size_t>(Lane::AsyncCompute)] = {g, queue, timestamps(g)};
-    }
-    if (transfer >= 0) {
-        const auto t = static_cast<uint32_t>(transfer);
-        lanes[static_cast<size_t>(Lane::Transfer)] = {t, 0, timestamps(t)};
-    } else {
-        lanes[static_cast<size_t>(Lane::Transfer)] = {g, 0, timestamps(g)};
-    }
-    return lanes;
-}
 
 CompiledGraph compile(const GraphDecl& graph, const DeviceDesc& device) {
     return Compiler(graph, device).run();

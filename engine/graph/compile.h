@@ -20,7 +20,4 @@ public:
 
 CompiledGraph compile(const GraphDecl& graph, const DeviceDesc& device);
 
-// The lane each queue class goes to on this device (exposed for the dump and the tests).
-std::array<LaneQueue, kLaneCount> assignLanes(const DeviceDesc& device);
-
 }  // namespace phantom::graph

@@ -329,3 +329,27 @@ TEST(CompileSchedule, AReusedRangeDependsOnlyOnItsLatestOccupant) {
 
 }  // namespace
 }  // namespace phantom::graph
+
+namespace phantom::graph {
+namespace {
+
+TEST(CompileSchedule, APassWithASideEffectIsNeverCulled) {
+    GraphBuilder graph;
+    ResourceRef out = importOutput(graph);
+    graph.addPass("draw", QueueClass::Graphics, false,
+                  [&](PassBuilder& pass) { out = pass.write(out, Access::ColorAttachment, LoadOp::Clear, black()); });
+    graph.addPass("count_pixels", QueueClass::Compute, false, [&](PassBuilder& pass) {
+        (void)pass.write(pass.createBuffer("histogram", 1024), Access::StorageWriteCompute);
+        pass.sideEffect();
+    });
+    graph.addPass("unused", QueueClass::Compute, false,
+                  [&](PassBuilder& pass) { (void)pass.write(pass.createBuffer("scratch", 64), Access::StorageWriteCompute); });
+    graph.markOutput(out);
+    const CompiledGraph compiled = compile(graph.decl(), fakeLavapipe());
+    EXPECT_EQ(compiled.culled, std::vector<std::string>{"unused"});
+    ASSERT_EQ(compiled.passes.size(), 2u);
+    EXPECT_EQ(compiled.passes[1].name, "count_pixels");
+}
+
+}  // namespace
+}  // namespace phantom::graph
