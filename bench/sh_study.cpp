@@ -5,6 +5,7 @@
 //    samples per vertex, stratified and random, with the bake time.
 #include "engine/bake/transfer_bake.h"
 #include "engine/reference/irradiance_reference.h"
+#include "engine/reference/transfer_reference.h"
 #include "engine/sh/basis.h"
 #include "engine/sh/irradiance.h"
 #include "engine/sh/probe_io.h"
@@ -122,19 +123,7 @@ void samplesTable() {
             const auto start = Clock::now();
             const std::vector<float> t = bake::bakeTransfer(sphere, {&sphere}, options, 0, sphere.positions.size());
             const double ms = milliseconds(start);
-            std::vector<double> y(9);
-            double sum = 0;
-            for (size_t v = 0; v < sphere.positions.size(); ++v) {
-                sh::evaluateBasis(order, glm::dvec3(sphere.normals[v]), y);
-                for (int l = 0; l < order; ++l) {
-                    for (int m = -l; m <= l; ++m) {
-                        const size_t c = sh::coefficientIndex(l, m);
-                        const double e = t[v * 9 + c] - sh::clampedCosineBand(l) * y[c];
-                        sum += e * e;
-                    }
-                }
-            }
-            std::printf(" | %.2e | %.1f", std::sqrt(sum / static_cast<double>(t.size())), ms);
+            std::printf(" | %.2e | %.1f", reference::unshadowedTransferRmsError(sphere, t, order), ms);
         }
         std::printf(" |\n");
     }

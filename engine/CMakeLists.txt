@@ -41,8 +41,10 @@ if(NOT PHANTOM_CORE_ONLY)
   target_link_libraries(phantom_sh PUBLIC glm::glm OpenEXR::OpenEXR PRIVATE PkgConfig::STB)
 
   # CPU references of what the passes compute (tests and accuracy figures).
-  add_library(phantom_reference STATIC reference/irradiance_reference.cpp)
-  target_link_libraries(phantom_reference PUBLIC phantom_sh)
+  add_library(phantom_reference STATIC
+    reference/irradiance_reference.cpp
+    reference/transfer_reference.cpp)
+  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)

@@ -1,6 +1,7 @@
 #include "passes/receiver_shadow.h"
 
 #include "engine/graph/execute.h"
+#include "passes/draw_mesh.h"
 
 #include <stdexcept>
 
@@ -55,15 +56,7 @@ ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, con
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             const Push push{transform, bands, receiver.bakedBands * receiver.bakedBands};
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            VkBuffer positions = ctx.buffer(receiver.positions.id);
-            VkDeviceSize offset = 0;
-            vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &positions, &offset);
-            if (receiver.indices) {
-                vkCmdBindIndexBuffer(ctx.cmd, ctx.buffer(receiver.indices->id), 0, VK_INDEX_TYPE_UINT32);
-                vkCmdDrawIndexed(ctx.cmd, receiver.indexCount, 1, 0, 0, 0);
-            } else {
-                vkCmdDraw(ctx.cmd, receiver.vertexCount, 1, 0, 0);
-            }
+            drawMesh(ctx, receiver.positions, receiver.indices, receiver.vertexCount, receiver.indexCount);
         };
     });
     return target;

@@ -1,6 +1,7 @@
 #include "passes/sh_vertex_lighting.h"
 
 #include "engine/graph/execute.h"
+#include "passes/draw_mesh.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -60,15 +61,7 @@ ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, c
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             const Push push{draw.transform, glm::vec4(draw.albedo, 1.0f), draw.bands, object.transferStride};
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            VkBuffer positions = ctx.buffer(object.positions.id);
-            VkDeviceSize offset = 0;
-            vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &positions, &offset);
-            if (object.indices) {
-                vkCmdBindIndexBuffer(ctx.cmd, ctx.buffer(object.indices->id), 0, VK_INDEX_TYPE_UINT32);
-                vkCmdDrawIndexed(ctx.cmd, object.indexCount, 1, 0, 0, 0);
-            } else {
-                vkCmdDraw(ctx.cmd, object.vertexCount, 1, 0, 0);
-            }
+            drawMesh(ctx, object.positions, object.indices, object.vertexCount, object.indexCount);
         };
     });
     return target;

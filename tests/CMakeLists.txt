@@ -50,5 +50,5 @@ add_executable(phantom_bake_tests
   bake/bake_file_test.cpp
   bake/transfer_test.cpp)
 target_include_directories(phantom_bake_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_bake_tests PRIVATE phantom_bake GTest::gtest_main)
+target_link_libraries(phantom_bake_tests PRIVATE phantom_bake phantom_reference GTest::gtest_main)
 gtest_discover_tests(phantom_bake_tests DISCOVERY_TIMEOUT 60)

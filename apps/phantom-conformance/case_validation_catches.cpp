@@ -2,40 +2,21 @@
 // between them, must draw a synchronization-validation message. If it does not, validation is not
 // really on and every other case's "no message" proves nothing.
 #include "apps/phantom-conformance/cases.h"
+#include "engine/vk/one_shot.h"
 #include "engine/vk/resources.h"
 
 namespace phantom::conformance {
 
 CaseResult runValidationCatchesAMissingBarrier(vk::Context& context) {
-    const VkDevice device = context.device();
     vk::Buffer source(context, {4096, VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                 vk::HostAccess::None, {}},
                       "hazard_source");
     vk::Buffer target(context, {4096, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::None, {}}, "hazard_target");
-    const uint32_t family = 0;
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.queueFamilyIndex = family;
-    VkCommandPool pool = VK_NULL_HANDLE;
-    PHANTOM_VK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
-    VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    allocate.commandPool = pool;
-    allocate.commandBufferCount = 1;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    PHANTOM_VK(vkAllocateCommandBuffers(device, &allocate, &cmd));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    PHANTOM_VK(vkBeginCommandBuffer(cmd, &begin));
-    vkCmdFillBuffer(cmd, source.handle(), 0, VK_WHOLE_SIZE, 0x12345678u);
-    VkBufferCopy region{0, 0, 4096};
-    vkCmdCopyBuffer(cmd, source.handle(), target.handle(), 1, &region);  // deliberately no barrier
-    PHANTOM_VK(vkEndCommandBuffer(cmd));
-    VkCommandBufferSubmitInfo command{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    command.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &command;
-    PHANTOM_VK(vkQueueSubmit2(context.queue(family, 0), 1, &submit, VK_NULL_HANDLE));
-    PHANTOM_VK(vkQueueWaitIdle(context.queue(family, 0)));
-    vkDestroyCommandPool(device, pool, nullptr);
+    vk::submitOnce(context, [&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, source.handle(), 0, VK_WHOLE_SIZE, 0x12345678u);
+        VkBufferCopy region{0, 0, 4096};
+        vkCmdCopyBuffer(cmd, source.handle(), target.handle(), 1, &region);  // deliberately no barrier
+    });
 
     CaseResult result;
     bool hazardReported = false;

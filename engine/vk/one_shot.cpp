@@ -4,11 +4,8 @@
 
 namespace phantom::vk {
 
-void uploadImageOnce(const Context& context, const Image& image, std::span<const std::byte> bytes,
-                     VkImageLayout finalLayout, VkPipelineStageFlags2 consumerStages) {
+void submitOnce(const Context& context, const std::function<void(VkCommandBuffer)>& record) {
     const VkDevice device = context.device();
-    Buffer staging(context, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, HostAccess::Upload, {}}, "one_shot_staging");
-    std::memcpy(staging.mapped(), bytes.data(), bytes.size());
     uint32_t family = 0;
     while (!(context.queueFamilies()[family].flags & VK_QUEUE_GRAPHICS_BIT)) ++family;
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -16,15 +13,37 @@ void uploadImageOnce(const Context& context, const Image& image, std::span<const
     poolInfo.queueFamilyIndex = family;
     VkCommandPool pool = VK_NULL_HANDLE;
     PHANTOM_VK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
-    VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    allocate.commandPool = pool;
-    allocate.commandBufferCount = 1;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
     try {
+        VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        allocate.commandPool = pool;
+        allocate.commandBufferCount = 1;
+        VkCommandBuffer cmd = VK_NULL_HANDLE;
         PHANTOM_VK(vkAllocateCommandBuffers(device, &allocate, &cmd));
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         PHANTOM_VK(vkBeginCommandBuffer(cmd, &begin));
+        record(cmd);
+        PHANTOM_VK(vkEndCommandBuffer(cmd));
+        VkCommandBufferSubmitInfo command{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        command.commandBuffer = cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &command;
+        const VkQueue queue = context.queue(family, 0);
+        PHANTOM_VK(vkQueueSubmit2(queue, 1, &submit, VK_NULL_HANDLE));
+        PHANTOM_VK(vkQueueWaitIdle(queue));
+    } catch (...) {
+        vkDestroyCommandPool(device, pool, nullptr);
+        throw;
+    }
+    vkDestroyCommandPool(device, pool, nullptr);
+}
+
+void uploadImageOnce(const Context& context, const Image& image, std::span<const std::byte> bytes,
+                     VkImageLayout finalLayout, VkPipelineStageFlags2 consumerStages) {
+    Buffer staging(context, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, HostAccess::Upload, {}}, "one_shot_staging");
+    std::memcpy(staging.mapped(), bytes.data(), bytes.size());
+    submitOnce(context, [&](VkCommandBuffer cmd) {
         const ImageInfo& info = image.info();
         VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
         barrier.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
@@ -49,20 +68,7 @@ void uploadImageOnce(const Context& context, const Image& image, std::span<const
         barrier.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
         barrier.newLayout = finalLayout;
         vkCmdPipelineBarrier2(cmd, &dependency);
-        PHANTOM_VK(vkEndCommandBuffer(cmd));
-        VkCommandBufferSubmitInfo command{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        command.commandBuffer = cmd;
-        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        submit.commandBufferInfoCount = 1;
-        submit.pCommandBufferInfos = &command;
-        const VkQueue queue = context.queue(family, 0);
-        PHANTOM_VK(vkQueueSubmit2(queue, 1, &submit, VK_NULL_HANDLE));
-        PHANTOM_VK(vkQueueWaitIdle(queue));
-    } catch (...) {
-        vkDestroyCommandPool(device, pool, nullptr);
-        throw;
-    }
-    vkDestroyCommandPool(device, pool, nullptr);
+    });
 }
 
 }  // namespace phantom::vk

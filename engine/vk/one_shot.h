@@ -4,9 +4,13 @@
 
 #include "engine/vk/resources.h"
 
+#include <functional>
 #include <span>
 
 namespace phantom::vk {
+
+// Records `record` into a fresh command buffer on the graphics queue, submits it and waits.
+void submitOnce(const Context& context, const std::function<void(VkCommandBuffer)>& record);
 
 // Copies `bytes` (tightly packed rows of the image's format, layer 0, mip 0) into `image` and leaves
 // it in `finalLayout`, visible to `consumerStages`. Blocks until the copy has completed.

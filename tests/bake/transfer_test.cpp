@@ -2,6 +2,7 @@
 // convergence, determinism, scale robustness, and bad geometry.
 #include "engine/bake/ray_scene.h"
 #include "engine/bake/transfer_bake.h"
+#include "engine/reference/transfer_reference.h"
 #include "engine/sh/basis.h"
 #include "engine/sh/irradiance.h"
 #include "tests/bake/test_meshes.h"
@@ -31,22 +32,8 @@ BakeOptions options(TransferKind kind, int order, uint32_t samples, Sampler samp
     return o;
 }
 
-// RMS over vertices and coefficients of unshadowed transfer against Funk-Hecke: T_lm(n) = A_l Y_lm(n).
 double unshadowedError(const scene::Mesh& sphere, const std::vector<float>& transfer, int order) {
-    const size_t coefficients = sh::coefficientCount(order);
-    std::vector<double> y(coefficients);
-    double sum = 0;
-    for (size_t v = 0; v < sphere.positions.size(); ++v) {
-        sh::evaluateBasis(order, glm::dvec3(sphere.normals[v]), y);
-        for (int l = 0; l < order; ++l) {
-            for (int m = -l; m <= l; ++m) {
-                const size_t c = sh::coefficientIndex(l, m);
-                const double e = transfer[v * coefficients + c] - sh::clampedCosineBand(l) * y[c];
-                sum += e * e;
-            }
-        }
-    }
-    return std::sqrt(sum / static_cast<double>(sphere.positions.size() * coefficients));
+    return reference::unshadowedTransferRmsError(sphere, transfer, order);
 }
 
 TEST(TransferBake, UnshadowedSphereEqualsTheClampedCosineProjection) {
