@@ -59,3 +59,12 @@ if(NOT PHANTOM_CORE_ONLY)
     bake/transfer_file.cpp)
   target_link_libraries(phantom_bake PUBLIC phantom_scene phantom_sh embree Threads::Threads)
 endif()
+
+if(NOT PHANTOM_CORE_ONLY)
+  # The real world in: calibration and AprilTag detection (OpenCV, libapriltag).
+  add_library(phantom_track STATIC
+    track/calibration.cpp
+    track/tag_detector.cpp)
+  target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(phantom_track PUBLIC opencv_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d apriltag::apriltag)
+endif()

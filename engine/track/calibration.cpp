@@ -1,0 +1,126 @@
+#include "engine/track/calibration.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <unistd.h>
+
+namespace phantom::track {
+
+Calibration readCalibration(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    if (!std::filesystem::exists(path)) throw CalibrationError("cannot open calibration '" + name + "'");
+    cv::FileStorage file;
+    try {
+        file.open(name, cv::FileStorage::READ);
+    } catch (const cv::Exception& error) {
+        throw CalibrationError("cannot parse calibration '" + name + "': " + error.what());
+    }
+    if (!file.isOpened()) throw CalibrationError("cannot parse calibration '" + name + "'");
+    Calibration calibration;
+    cv::Mat matrix, distortion;
+    file["camera_matrix"] >> matrix;
+    file["distortion_coefficients"] >> distortion;
+    if (matrix.empty()) throw CalibrationError("calibration '" + name + "' has no camera_matrix");
+    if (matrix.rows != 3 || matrix.cols != 3) throw CalibrationError("calibration '" + name + "': camera_matrix is not 3x3");
+    matrix.convertTo(matrix, CV_64F);
+    calibration.cameraMatrix = cv::Matx33d(matrix);
+    if (!distortion.empty()) {
+        distortion.convertTo(distortion, CV_64F);
+        calibration.distortion.assign(distortion.begin<double>(), distortion.end<double>());
+    }
+    const size_t count = calibration.distortion.size();
+    if (count != 0 && count != 4 && count != 5 && count != 8 && count != 12 && count != 14) {
+        throw CalibrationError("calibration '" + name + "': distortion_coefficients has " + std::to_string(count) +
+                               " values (OpenCV takes 4, 5, 8, 12 or 14)");
+    }
+    if (file["image_width"].empty() || file["image_height"].empty()) {
+        throw CalibrationError("calibration '" + name + "' has no image_width/image_height");
+    }
+    file["image_width"] >> calibration.width;
+    file["image_height"] >> calibration.height;
+    if (calibration.width <= 0 || calibration.height <= 0) {
+        throw CalibrationError("calibration '" + name + "': image_width and image_height must be positive");
+    }
+    if (!(calibration.fx() > 0) || !(calibration.fy() > 0)) {
+        throw CalibrationError("calibration '" + name + "': camera_matrix has a non-positive focal length");
+    }
+    if (!file["avg_reprojection_error"].empty()) file["avg_reprojection_error"] >> calibration.rmsError;
+    return calibration;
+}
+
+void writeCalibration(const std::filesystem::path& path, const Calibration& calibration) {
+    std::filesystem::path temporary = path;
+    temporary += ".tmp" + std::to_string(::getpid()) + path.extension().string();
+    {
+        cv::FileStorage file(temporary.string(), cv::FileStorage::WRITE);
+        if (!file.isOpened()) throw CalibrationError("cannot write calibration '" + path.string() + "'");
+        file << "image_width" << calibration.width << "image_height" << calibration.height;
+        file << "camera_matrix" << cv::Mat(calibration.cameraMatrix);
+        file << "distortion_coefficients" << cv::Mat(calibration.distortion, true);
+        file << "avg_reprojection_error" << calibration.rmsError;
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary, path, error);
+    if (error) {
+        std::filesystem::remove(temporary);
+        throw CalibrationError("cannot write calibration '" + path.string() + "': " + error.message());
+    }
+}
+
+void checkFrameSize(const Calibration& calibration, const std::string& source, int width, int height) {
+    if (calibration.width != width || calibration.height != height) {
+        throw CalibrationError("the frames of '" + source + "' are " + std::to_string(width) + "x" + std::to_string(height) +
+                               " but the calibration is for " + std::to_string(calibration.width) + "x" +
+                               std::to_string(calibration.height));
+    }
+}
+
+Calibration calibrateFromChessboards(const std::vector<std::filesystem::path>& images, const ChessboardSpec& board,
+                                     std::vector<std::string>* skipped) {
+    const cv::Size pattern(board.innerColumns, board.innerRows);
+    std::vector<cv::Point3f> boardPoints;
+    for (int r = 0; r < board.innerRows; ++r) {
+        for (int c = 0; c < board.innerColumns; ++c) {
+            boardPoints.emplace_back(static_cast<float>(c * board.squareSize), static_cast<float>(r * board.squareSize), 0.0f);
+        }
+    }
+    std::vector<std::vector<cv::Point3f>> objectPoints;
+    std::vector<std::vector<cv::Point2f>> imagePoints;
+    cv::Size size;
+    for (const std::filesystem::path& path : images) {
+        const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+        if (gray.empty()) throw CalibrationError("cannot read image '" + path.string() + "'");
+        if (size.area() == 0) size = gray.size();
+        if (gray.size() != size) {
+            throw CalibrationError("image '" + path.string() + "' is " + std::to_string(gray.cols) + "x" +
+                                   std::to_string(gray.rows) + ", the others are " + std::to_string(size.width) + "x" +
+                                   std::to_string(size.height));
+        }
+        std::vector<cv::Point2f> corners;
+        if (!cv::findChessboardCorners(gray, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+            if (skipped) skipped->push_back(path.string());
+            continue;
+        }
+        cv::cornerSubPix(gray, corners, cv::Size(11, 11), cv::Size(-1, -1),
+                         cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 1e-3));
+        imagePoints.push_back(corners);
+        objectPoints.push_back(boardPoints);
+    }
+    if (imagePoints.size() < 3) {
+        throw CalibrationError("the " + std::to_string(board.innerColumns) + "x" + std::to_string(board.innerRows) +
+                               " board was found in " + std::to_string(imagePoints.size()) + " image(s); at least 3 are needed");
+    }
+    cv::Mat matrix, distortion;
+    std::vector<cv::Mat> rotations, translations;
+    Calibration calibration;
+    calibration.rmsError = cv::calibrateCamera(objectPoints, imagePoints, size, matrix, distortion, rotations, translations);
+    calibration.cameraMatrix = cv::Matx33d(matrix);
+    calibration.distortion.assign(distortion.begin<double>(), distortion.end<double>());
+    calibration.width = size.width;
+    calibration.height = size.height;
+    return calibration;
+}
+
+}  // namespace phantom::track

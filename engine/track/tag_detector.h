@@ -1,0 +1,45 @@
+// AprilTag detection (libapriltag) with its settings exposed: family, decimation (a speed/accuracy
+// knob), blur sigma, edge refinement, decode sharpening, threads.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phantom::track {
+
+struct DetectorSettings {
+    std::string family = "tag36h11";
+    float decimate = 2.0f;
+    float sigma = 0.0f;
+    bool refineEdges = true;
+    double sharpening = 0.25;
+    int threads = 1;
+};
+
+struct TagDetection {
+    int id = 0;
+    std::array<cv::Point2d, 4> corners;  // apriltag's order: counter-clockwise around the tag
+    double decisionMargin = 0;
+    int hamming = 0;
+};
+
+class TagDetector {
+public:
+    explicit TagDetector(const DetectorSettings& settings);  // throws std::invalid_argument for an unknown family
+    ~TagDetector();
+    TagDetector(const TagDetector&) = delete;
+    TagDetector& operator=(const TagDetector&) = delete;
+
+    // `gray` is 8-bit single channel. Detections sorted by id, then by first corner.
+    std::vector<TagDetection> detect(const cv::Mat& gray) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace phantom::track
