@@ -66,7 +66,9 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
         detection.id = d->id;
         detection.decisionMargin = d->decision_margin;
         detection.hamming = d->hamming;
-        for (int k = 0; k < 4; ++k) detection.corners[k] = {d->p[k][0], d->p[k][1]};
+        // apriltag puts the origin at the corner of the first pixel; OpenCV (and the calibration)
+        // at its centre.
+        for (int k = 0; k < 4; ++k) detection.corners[k] = {d->p[k][0] - 0.5, d->p[k][1] - 0.5};
         detections.push_back(detection);
     }
     apriltag_detections_destroy(found);

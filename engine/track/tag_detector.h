@@ -22,7 +22,10 @@ struct DetectorSettings {
 
 struct TagDetection {
     int id = 0;
-    std::array<cv::Point2d, 4> corners;  // apriltag's order: counter-clockwise around the tag
+    // apriltag's order (counter-clockwise in the image, from the printed tag's bottom-left), in
+    // OpenCV's pixel coordinates: the centre of pixel (0, 0) is (0, 0). apriltag's own output is
+    // half a pixel larger in x and y.
+    std::array<cv::Point2d, 4> corners;
     double decisionMargin = 0;
     int hamming = 0;
 };

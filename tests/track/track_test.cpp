@@ -53,7 +53,9 @@ TEST(TagDetection, FindsEveryExpectedTagOfTheUmichPhotoWithinAQuarterPixel) {
             if (d.id != e.id) continue;
             double distance = 0;
             for (int k = 0; k < 4; ++k) {
-                distance = std::max({distance, std::abs(d.corners[k].x - e.corners[k].x), std::abs(d.corners[k].y - e.corners[k].y)});
+                // The expected corners are apriltag's own output, half a pixel off OpenCV's convention.
+                distance = std::max({distance, std::abs(d.corners[k].x + 0.5 - e.corners[k].x),
+                                     std::abs(d.corners[k].y + 0.5 - e.corners[k].y)});
             }
             best = std::min(best, distance);
         }
