@@ -65,8 +65,9 @@ if(NOT PHANTOM_CORE_ONLY)
   add_library(phantom_track STATIC
     track/calibration.cpp
     track/camera_projection.cpp
+    track/phantom_trace.cpp
     track/tag_detector.cpp
     track/tag_pose.cpp)
   target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d apriltag::apriltag)
+  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d apriltag::apriltag)
 endif()
