@@ -35,3 +35,7 @@ add_executable(phantom-bake
   phantom-bake/main.cpp
   phantom-bake/probe_command.cpp)
 target_link_libraries(phantom-bake PRIVATE phantom_bake phantom_sh phantom_app_common nlohmann_json::nlohmann_json)
+
+add_executable(phantom-trace phantom-trace/main.cpp)
+target_link_libraries(phantom-trace PRIVATE phantom_track phantom_app_common nlohmann_json::nlohmann_json opencv_imgcodecs
+  opencv_calib3d)

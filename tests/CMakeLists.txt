@@ -58,3 +58,11 @@ add_executable(phantom_track_tests track/pose_test.cpp track/trace_test.cpp trac
 target_link_libraries(phantom_track_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_calib3d GTest::gtest_main)
 target_compile_definitions(phantom_track_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_track_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(phantom_trace_cli_tests apps/trace_cli_test.cpp)
+target_include_directories(phantom_trace_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_trace_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+target_compile_definitions(phantom_trace_cli_tests PRIVATE PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(phantom_trace_cli_tests phantom-trace)
+gtest_discover_tests(phantom_trace_cli_tests DISCOVERY_TIMEOUT 60)

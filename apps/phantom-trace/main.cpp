@@ -1,0 +1,173 @@
+// phantom-trace: the real world in, from the command line.
+//   detect     AprilTags in a photo, with both pose candidates, as JSON
+//   calibrate  a camera from chessboard photos, into OpenCV's YAML/XML format
+//   phantom    a phantom mesh traced as a polygon on the marker's plane
+#include "apps/common/cli.h"
+#include "engine/track/calibration.h"
+#include "engine/track/phantom_trace.h"
+#include "engine/track/tag_pose.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <regex>
+
+namespace {
+
+using namespace phantom;
+using nlohmann::json;
+
+struct CameraOptions {
+    std::string calib;
+    double fx = 0, fy = 0, cx = 0, cy = 0;
+};
+
+void addCameraOptions(CLI::App& command, CameraOptions& camera) {
+    auto* calib = command.add_option("--calib", camera.calib, "OpenCV calibration file (YAML or XML)");
+    auto* fx = command.add_option("--fx", camera.fx, "focal length x, pixels (instead of --calib)");
+    command.add_option("--fy", camera.fy, "focal length y, pixels");
+    command.add_option("--cx", camera.cx, "principal point x, pixels");
+    command.add_option("--cy", camera.cy, "principal point y, pixels");
+    calib->excludes(fx);
+}
+
+void addDetectorOptions(CLI::App& command, track::DetectorSettings& settings) {
+    command.add_option("--family", settings.family, "tag family");
+    command.add_option("--decimate", settings.decimate, "quad decimation (speed against accuracy)")->check(CLI::Range(1.0f, 16.0f));
+    command.add_option("--sigma", settings.sigma, "Gaussian blur before quad detection")->check(CLI::NonNegativeNumber);
+    command.add_option("--refine-edges", settings.refineEdges, "refine quad edges (0 or 1)");
+    command.add_option("--sharpening", settings.sharpening, "decode sharpening");
+    command.add_option("--threads", settings.threads, "detector threads")->check(CLI::Range(1, 64));
+}
+
+track::Calibration cameraFor(const CameraOptions& camera, const cv::Mat& image, const std::string& imageName) {
+    track::Calibration calibration;
+    if (!camera.calib.empty()) {
+        calibration = track::readCalibration(camera.calib);
+    } else {
+        calibration.cameraMatrix = cv::Matx33d(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+        calibration.width = image.cols;
+        calibration.height = image.rows;
+    }
+    track::checkFrameSize(calibration, imageName, image.cols, image.rows);
+    return calibration;
+}
+
+cv::Mat readGray(const std::string& path) {
+    cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    if (image.empty()) throw std::runtime_error("cannot read image '" + path + "'");
+    return image;
+}
+
+json poseJson(const track::Pose& pose) {
+    json rotation = json::array();
+    for (int r = 0; r < 3; ++r) rotation.push_back({pose.rotation(r, 0), pose.rotation(r, 1), pose.rotation(r, 2)});
+    return {{"rotation", rotation},
+            {"translation", {pose.translation[0], pose.translation[1], pose.translation[2]}},
+            {"reprojection_error_px", pose.reprojectionError}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"phantom-trace: AprilTag detection and pose, camera calibration, phantoms traced on a marker plane.",
+                 "phantom-trace"};
+    app.require_subcommand(1, 1);
+
+    std::string image, out, polygon, board = "9x6";
+    double tagSize = 0, square = 0.025, subdivide = 0;
+    CameraOptions camera;
+    track::DetectorSettings detector;
+    std::vector<std::string> images;
+
+    CLI::App* detect = app.add_subcommand("detect", "detect tags; print JSON: id, corners (OpenCV pixels, apriltag order), "
+                                                    "decision margin, the chosen pose and the other candidate");
+    detect->add_option("--image", image, "the photo")->required();
+    detect->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(CLI::PositiveNumber);
+    addCameraOptions(*detect, camera);
+    addDetectorOptions(*detect, detector);
+
+    CLI::App* calibrate = app.add_subcommand("calibrate", "calibrate a camera from chessboard photos");
+    calibrate->add_option("--board", board, "inner corners, COLUMNSxROWS")->check(CLI::Validator(
+        [](std::string& text) { return std::regex_match(text, std::regex(R"([1-9]\d?x[1-9]\d?)")) ? "" : "expected COLUMNSxROWS"; },
+        "COLUMNSxROWS"));
+    calibrate->add_option("--square", square, "square edge, metres")->check(CLI::PositiveNumber);
+    calibrate->add_option("IMAGES", images, "the chessboard photos")->required();
+    calibrate->add_option("--out", out, "calibration file to write (.yml or .xml)")->required();
+
+    CLI::App* trace = app.add_subcommand("phantom", "back-project a traced polygon onto the marker plane and write a mesh");
+    trace->add_option("--image", image, "the photo with the marker")->required();
+    trace->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(CLI::PositiveNumber);
+    trace->add_option("--polygon", polygon, "pixels \"x1,y1 x2,y2 ...\" around the real surface")->required();
+    trace->add_option("--subdivide", subdivide, "split triangles until no edge is longer (metres; 0: off)")->check(CLI::NonNegativeNumber);
+    trace->add_option("--out", out, "the mesh (.obj)")->required();
+    addCameraOptions(*trace, camera);
+    addDetectorOptions(*trace, detector);
+
+    return apps::runMain(app, argc, argv, [&]() -> int {
+        if (calibrate->parsed()) {
+            const auto x = board.find('x');
+            track::ChessboardSpec spec{std::stoi(board.substr(0, x)), std::stoi(board.substr(x + 1)), square};
+            std::vector<std::filesystem::path> paths(images.begin(), images.end());
+            std::vector<std::string> skipped;
+            const track::Calibration calibration = track::calibrateFromChessboards(paths, spec, &skipped);
+            track::writeCalibration(out, calibration);
+            std::printf("calibrated from %zu of %zu images: fx %.3f fy %.3f cx %.3f cy %.3f, RMS %.3f px; wrote %s\n",
+                        images.size() - skipped.size(), images.size(), calibration.fx(), calibration.fy(), calibration.cx(),
+                        calibration.cy(), calibration.rmsError, out.c_str());
+            for (const std::string& s : skipped) std::printf("board not found in %s\n", s.c_str());
+            return 0;
+        }
+        if (camera.calib.empty() && !(camera.fx > 0 && camera.fy > 0)) {
+            throw CLI::ValidationError("camera", "give --calib FILE or --fx --fy --cx --cy");
+        }
+        const cv::Mat gray = readGray(image);
+        const track::Calibration calibration = cameraFor(camera, gray, image);
+        const std::vector<track::TagDetection> found = track::TagDetector(detector).detect(gray);
+        if (found.empty()) throw std::runtime_error("no " + detector.family + " marker found in '" + image + "'");
+        const track::PoseOptions poseOptions{tagSize, 1.0};
+        if (detect->parsed()) {
+            json detections = json::array();
+            for (const track::TagDetection& d : found) {
+                const track::TagPose pose = track::estimateTagPose(d, calibration, poseOptions);
+                json corners = json::array();
+                for (const cv::Point2d& c : d.corners) corners.push_back({c.x, c.y});
+                detections.push_back({{"id", d.id}, {"corners", corners}, {"decision_margin", d.decisionMargin},
+                                      {"hamming", d.hamming}, {"pose", poseJson(pose.chosen)},
+                                      {"other_pose", poseJson(pose.other)}, {"ambiguous", pose.ambiguous}});
+            }
+            std::printf("%s\n", json{{"image", image},
+                                     {"family", detector.family},
+                                     {"camera_frame", "OpenCV: x right, y down, z forward; metres"},
+                                     {"tag_frame", "origin at the centre, x right, y up as printed, z towards the viewer"},
+                                     {"detections", detections}}
+                                    .dump(2)
+                                    .c_str());
+            return 0;
+        }
+        // phantom: the first tag defines the plane.
+        const track::TagPose pose = track::estimateTagPose(found.front(), calibration, poseOptions);
+        cv::Matx34d rt;
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) rt(r, c) = pose.chosen.rotation(r, c);
+            rt(r, 3) = pose.chosen.translation[r];
+        }
+        const cv::Matx34d m = calibration.cameraMatrix * rt;
+        std::vector<cv::Point2d> clicked, undistorted, onPlane;
+        const std::regex point(R"((-?[\d.]+),(-?[\d.]+))");
+        for (auto it = std::sregex_iterator(polygon.begin(), polygon.end(), point); it != std::sregex_iterator(); ++it) {
+            clicked.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+        }
+        if (clicked.size() < 3) throw CLI::ValidationError("--polygon", "needs at least three \"x,y\" points");
+        cv::undistortPoints(clicked, undistorted, cv::Mat(calibration.cameraMatrix), cv::Mat(calibration.distortion, true),
+                            cv::noArray(), cv::Mat(calibration.cameraMatrix));
+        for (const cv::Point2d& p : undistorted) onPlane.push_back(track::backProject(m, p));
+        const scene::Mesh mesh = track::planarMesh(onPlane, subdivide);
+        track::writeObj(out, mesh);
+        std::printf("wrote %s: %zu vertices, %zu triangles in the frame of tag %d%s\n", out.c_str(), mesh.positions.size(),
+                    mesh.triangleCount(), found.front().id, pose.ambiguous ? " (pose ambiguous: check the view)" : "");
+        return 0;
+    });
+}

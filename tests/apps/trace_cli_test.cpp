@@ -1,0 +1,112 @@
+// phantom-trace as a user runs it: detection JSON on a real photo, calibration from the chessboard
+// set, a phantom traced around a detected tag, and the bad inputs.
+#include "tests/apps/run_program.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+using phantom::testing::freshDirectory;
+using phantom::testing::runProgram;
+
+const std::string kDuck = "'" PHANTOM_TEST_DATA "/apriltag/duckietown/test_image_multiple_01.png'";
+const std::string kDuckCamera = " --fx 338.5633 --fy 338.9393 --cx 336.4550 --cy 230.4870 --tag-size 0.065";
+
+TEST(PhantomTrace, DetectPrintsTagsWithBothPoseCandidates) {
+    const auto dir = freshDirectory("trace-detect");
+    auto run = runProgram(PHANTOM_TRACE_PATH, "detect --image " + kDuck + kDuckCamera + " --decimate 1", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json json = nlohmann::json::parse(run.output);
+    ASSERT_GE(json["detections"].size(), 3u);
+    for (const auto& d : json["detections"]) {
+        EXPECT_EQ(d["corners"].size(), 4u);
+        const auto& t = d["pose"]["translation"];
+        const double distance = std::sqrt(t[0].get<double>() * t[0].get<double>() + t[1].get<double>() * t[1].get<double>() +
+                                          t[2].get<double>() * t[2].get<double>());
+        EXPECT_GT(t[2].get<double>(), 0.0);
+        EXPECT_GT(distance, 0.1);
+        EXPECT_LT(distance, 3.0);
+        EXPECT_LE(d["pose"]["reprojection_error_px"].get<double>(), d["other_pose"]["reprojection_error_px"].get<double>());
+    }
+}
+
+TEST(PhantomTrace, CalibrateWritesOpenCvsFormatWithinOnePercentOfTheReference) {
+    const auto dir = freshDirectory("trace-calibrate");
+    std::string images;
+    for (int i : {1, 2, 3, 4, 5, 6, 7, 8, 9, 11, 12, 13, 14}) {
+        images += std::string(" '" PHANTOM_TEST_DATA "/calib/left") + (i < 10 ? "0" : "") + std::to_string(i) + ".jpg'";
+    }
+    auto run = runProgram(PHANTOM_TRACE_PATH, "calibrate --board 9x6 --square 0.025" + images + " --out calib.yml", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    cv::FileStorage file((dir / "calib.yml").string(), cv::FileStorage::READ);
+    cv::Mat k;
+    file["camera_matrix"] >> k;
+    EXPECT_NEAR(k.at<double>(0, 0), 535.916, 5.36);
+    EXPECT_NEAR(k.at<double>(1, 2), 235.571, 2.36);
+    EXPECT_EQ(static_cast<int>(file["image_width"]), 640);
+}
+
+TEST(PhantomTrace, APolygonOnATagsCornersBecomesTheTagsSquareInMetres) {
+    const auto dir = freshDirectory("trace-phantom");
+    auto detect = runProgram(PHANTOM_TRACE_PATH, "detect --image " + kDuck + kDuckCamera + " --decimate 1", dir);
+    ASSERT_EQ(detect.exitCode, 0) << detect.output;
+    const nlohmann::json detections = nlohmann::json::parse(detect.output);
+    const nlohmann::json& first = detections["detections"][0];
+    std::ostringstream polygon;
+    for (const auto& c : first["corners"]) polygon << c[0].get<double>() << "," << c[1].get<double>() << " ";
+    auto run = runProgram(PHANTOM_TRACE_PATH, "phantom --image " + kDuck + kDuckCamera + " --decimate 1 --polygon '" +
+                                                  polygon.str() + "' --out tag.obj",
+                          dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    std::ifstream obj(dir / "tag.obj");
+    std::vector<cv::Point2d> vertices;
+    for (std::string line; std::getline(obj, line);) {
+        double x, y, z;
+        if (std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3) {
+            vertices.emplace_back(x, y);
+            EXPECT_EQ(z, 0.0);
+        }
+    }
+    ASSERT_EQ(vertices.size(), 4u);
+    // The corners of the 6.5 cm square about the tag's centre, up to the pose fit's residual: the
+    // tag is about 20 px wide, so its 0.2 px reprojection error is about 0.7 mm on the plane.
+    for (const cv::Point2d& v : vertices) {
+        EXPECT_NEAR(std::abs(v.x), 0.0325, 1e-3);
+        EXPECT_NEAR(std::abs(v.y), 0.0325, 1e-3);
+    }
+}
+
+TEST(PhantomTrace, BadInputsAreClearErrors) {
+    const auto dir = freshDirectory("trace-bad");
+    cv::imwrite((dir / "blank.png").string(), cv::Mat(240, 320, CV_8UC1, cv::Scalar(200)));
+    auto blank = runProgram(PHANTOM_TRACE_PATH, "detect --image blank.png --fx 300 --fy 300 --cx 160 --cy 120 --tag-size 0.1", dir);
+    EXPECT_EQ(blank.exitCode, 1);
+    EXPECT_NE(blank.output.find("no tag36h11 marker found in 'blank.png'"), std::string::npos) << blank.output;
+    auto missing = runProgram(PHANTOM_TRACE_PATH, "detect --image nowhere.png --fx 300 --fy 300 --cx 160 --cy 120 --tag-size 0.1", dir);
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_NE(missing.output.find("nowhere.png"), std::string::npos);
+    auto mismatch = runProgram(PHANTOM_TRACE_PATH,
+                               "detect --image " + kDuck + " --calib '" PHANTOM_TEST_DATA "/calib/left_intrinsics.yml' --tag-size 0.065", dir);
+    EXPECT_EQ(mismatch.exitCode, 0) << "the duckietown photo is 640x480 like the calibration";
+    auto wrongSize = runProgram(PHANTOM_TRACE_PATH,
+                                "detect --image blank.png --calib '" PHANTOM_TEST_DATA "/calib/left_intrinsics.yml' --tag-size 0.1", dir);
+    EXPECT_EQ(wrongSize.exitCode, 1);
+    EXPECT_NE(wrongSize.output.find("are 320x240 but the calibration is for 640x480"), std::string::npos) << wrongSize.output;
+    auto bowTie = runProgram(PHANTOM_TRACE_PATH, "phantom --image " + kDuck + kDuckCamera +
+                                                     " --decimate 1 --polygon '290,200 320,230 320,200 290,230' --out x.obj",
+                             dir);
+    EXPECT_EQ(bowTie.exitCode, 1);
+    EXPECT_NE(bowTie.output.find("crosses itself"), std::string::npos) << bowTie.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.obj"));
+    EXPECT_EQ(runProgram(PHANTOM_TRACE_PATH, "detect --image x.png --tag-size 0.1", dir).exitCode, 2);
+    EXPECT_EQ(runProgram(PHANTOM_TRACE_PATH, "calibrate --board 9by6 a.jpg --out c.yml", dir).exitCode, 2);
+}
+
+}  // namespace
