@@ -66,3 +66,9 @@ target_compile_definitions(phantom_trace_cli_tests PRIVATE PHANTOM_TRACE_PATH="$
   PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(phantom_trace_cli_tests phantom-trace)
 gtest_discover_tests(phantom_trace_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Meshes from real files against MANIFEST.md's counts.
+add_executable(phantom_scene_tests scene/mesh_test.cpp)
+target_link_libraries(phantom_scene_tests PRIVATE phantom_scene GTest::gtest_main)
+target_compile_definitions(phantom_scene_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_scene_tests DISCOVERY_TIMEOUT 60)
