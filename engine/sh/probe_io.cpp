@@ -1,9 +1,10 @@
 #include "engine/sh/probe_io.h"
 
-#include <OpenEXR/ImfArray.h>
+#include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfEnvmapAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfRgbaFile.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <stb/stb_image.h>
 
@@ -26,33 +27,35 @@ ProbeLayout layoutFromShape(const std::filesystem::path& path, uint32_t width, u
                      ": not 2:1 (lat-long), 1:1 (angular map), 1:6 (cube strip) or 4:3 (cube cross)");
 }
 
+// Read as 32-bit float whatever the file stores, so a 32-bit probe's bright sun keeps its value.
 Probe readExr(const std::filesystem::path& path) {
     try {
-        Imf::RgbaInputFile file(path.c_str());
-        const Imath::Box2i window = file.dataWindow();
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i window = file.header().dataWindow();
         const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
-        Imf::Array2D<Imf::Rgba> pixels(height, width);
-        file.setFrameBuffer(&pixels[0][0] - window.min.x - static_cast<ptrdiff_t>(window.min.y) * width, 1,
-                            static_cast<size_t>(width));
-        file.readPixels(window.min.y, window.max.y);
+        for (const char* channel : {"R", "G", "B"}) {
+            if (!file.header().channels().findChannel(channel)) {
+                throw ProbeError("probe '" + path.string() + "' has no " + channel + " channel");
+            }
+        }
         Probe probe;
         probe.source = path.string();
         probe.width = static_cast<uint32_t>(width);
         probe.height = static_cast<uint32_t>(height);
+        probe.rgb.resize(3 * static_cast<size_t>(width) * height);
+        char* origin = reinterpret_cast<char*>(probe.rgb.data()) -
+                       (static_cast<ptrdiff_t>(window.min.x) + static_cast<ptrdiff_t>(window.min.y) * width) * 3 * sizeof(float);
+        Imf::FrameBuffer frame;
+        const size_t xStride = 3 * sizeof(float), yStride = xStride * static_cast<size_t>(width);
+        frame.insert("R", Imf::Slice(Imf::FLOAT, origin, xStride, yStride));
+        frame.insert("G", Imf::Slice(Imf::FLOAT, origin + sizeof(float), xStride, yStride));
+        frame.insert("B", Imf::Slice(Imf::FLOAT, origin + 2 * sizeof(float), xStride, yStride));
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
         if (Imf::hasEnvmap(file.header())) {
             probe.layout = Imf::envmap(file.header()) == Imf::ENVMAP_CUBE ? ProbeLayout::CubeStrip : ProbeLayout::LatLong;
         } else {
             probe.layout = layoutFromShape(path, probe.width, probe.height);
-        }
-        probe.rgb.resize(3 * static_cast<size_t>(width) * height);
-        for (int y = 0; y < height; ++y) {
-            for (int x = 0; x < width; ++x) {
-                const Imf::Rgba& p = pixels[y][x];
-                float* out = &probe.rgb[3 * (static_cast<size_t>(y) * width + x)];
-                out[0] = p.r;
-                out[1] = p.g;
-                out[2] = p.b;
-            }
         }
         return probe;
     } catch (const ProbeError&) {
@@ -113,10 +116,6 @@ Probe loadProbe(const std::filesystem::path& path, const ProbeLoadOptions& optio
     }
     if (report) *report = local;
     return probe;
-}
-
-void clampToHalfRange(Probe& probe) {
-    for (float& v : probe.rgb) v = std::min(v, kHalfMax);
 }
 
 }  // namespace phantom::sh

@@ -22,15 +22,12 @@ struct ProbeLoadOptions {
 struct ProbeLoadReport {
     size_t negativeClamped = 0;     // negative values set to 0
     size_t nonFiniteClamped = 0;    // with clampNonFinite
-    size_t aboveHalfMax = 0;        // values beyond 65504: fine in double, clamped before any half store
+    size_t aboveHalfMax = 0;        // values beyond 65504: fine here and on the GPU, where probes are 32-bit float
 };
 
 // Throws ProbeError naming the file and the problem (unreadable, unknown layout, a non-finite value
 // with the pixel and channel).
 Probe loadProbe(const std::filesystem::path& path, const ProbeLoadOptions& options = {},
                 ProbeLoadReport* report = nullptr);
-
-// Clamps every value to the largest finite half float (before uploading to a half-float image).
-void clampToHalfRange(Probe& probe);
 
 }  // namespace phantom::sh

@@ -5,6 +5,9 @@
 #include "engine/sh/irradiance.h"
 #include "engine/sh/probe_io.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <gtest/gtest.h>
 
@@ -114,10 +117,24 @@ TEST(ProbeData, NegativeAndHugeValuesAreReported) {
     const Probe probe = loadProbe(path, {}, &report);
     EXPECT_EQ(report.negativeClamped, 1u);
     EXPECT_EQ(probe.pixel(1, 1).g, 0.0f);
-    Probe huge = probe;
-    huge.rgb[0] = 1e6f;
-    clampToHalfRange(huge);
-    EXPECT_EQ(huge.rgb[0], 65504.0f);
+    // A 32-bit float probe keeps a sun beyond half-float range.
+    const std::filesystem::path huge = std::filesystem::temp_directory_path() / "phantom-huge-probe.exr";
+    {
+        std::vector<float> pixels(16 * 8 * 3, 1.0f);
+        pixels[3 * (2 * 16 + 5) + 1] = 1e6f;
+        Imf::Header header(16, 8);
+        for (const char* c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+        Imf::OutputFile file(huge.c_str(), header);
+        Imf::FrameBuffer frame;
+        for (int c = 0; c < 3; ++c) {
+            frame.insert(std::string(1, "RGB"[c]), Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data() + c),
+                                                              3 * sizeof(float), 3 * sizeof(float) * 16));
+        }
+        file.setFrameBuffer(frame);
+        file.writePixels(8);
+    }
+    EXPECT_EQ(loadProbe(huge, {}, &report).pixel(5, 2).g, 1e6f);
+    EXPECT_EQ(report.aboveHalfMax, 1u);
 }
 
 TEST(ProbeData, UnreadableTruncatedAndMisshapenFilesAreClearErrors) {
