@@ -1,8 +1,8 @@
 add_library(phantom_app_common STATIC
-  common/atomic_file.cpp
-  common/cli.cpp)
+  common/cli.cpp
+  common/png.cpp)
 target_include_directories(phantom_app_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk PRIVATE PkgConfig::STB)
+target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk phantom_io PRIVATE PkgConfig::STB)
 
 add_library(phantom_hmd_lib STATIC
   phantom-hmd/demo_frame.cpp

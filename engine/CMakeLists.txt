@@ -9,6 +9,10 @@ add_library(phantom_graph STATIC
 target_include_directories(phantom_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_graph PUBLIC Vulkan::Headers)
 
+# Writing outputs through a temporary name (standard library only).
+add_library(phantom_io STATIC io/atomic_file.cpp)
+target_include_directories(phantom_io PUBLIC ${PROJECT_SOURCE_DIR})
+
 # The Vulkan core: instance, device, memory, resources, pipelines, timestamps, debug names.
 add_library(phantom_vk STATIC
   vk/check.cpp
@@ -57,7 +61,7 @@ if(NOT PHANTOM_CORE_ONLY)
     bake/ray_scene.cpp
     bake/transfer_bake.cpp
     bake/transfer_file.cpp)
-  target_link_libraries(phantom_bake PUBLIC phantom_scene phantom_sh embree Threads::Threads)
+  target_link_libraries(phantom_bake PUBLIC phantom_scene phantom_sh embree Threads::Threads PRIVATE phantom_io)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)
@@ -69,5 +73,5 @@ if(NOT PHANTOM_CORE_ONLY)
     track/tag_detector.cpp
     track/tag_pose.cpp)
   target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d apriltag::apriltag)
+  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE phantom_io opencv_imgproc opencv_imgcodecs opencv_calib3d apriltag::apriltag)
 endif()

@@ -1,9 +1,9 @@
 // phantom-conformance: runs every GPU conformance case on the chosen Vulkan device, each in its own
 // Vulkan context under the Khronos validation layer with synchronization validation, and prints
 // one line per case and a closing "N passed, M failed". Exit 1 if any case failed.
-#include "apps/common/atomic_file.h"
 #include "apps/common/cli.h"
 #include "apps/phantom-conformance/conformance_case.h"
+#include "engine/io/atomic_file.h"
 
 #include <chrono>
 #include <cstdio>
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
         }
         size_t passed = 0;
         for (const Outcome& o : outcomes) passed += o.passed ? 1 : 0;
-        if (!junitPath.empty()) apps::writeFileAtomically(junitPath, junit(outcomes, device.empty() ? "default" : device));
+        if (!junitPath.empty()) io::writeFileAtomically(junitPath, junit(outcomes, device.empty() ? "default" : device));
         std::printf("%zu passed, %zu failed\n", passed, outcomes.size() - passed);
         return passed == outcomes.size() && !outcomes.empty() ? 0 : apps::kExitRuntimeFailure;
     });

@@ -1,10 +1,11 @@
 // phantom-hmd: the mixed-reality runtime. With no arguments it runs the built-in demo through the
 // frame graph and writes the last frame under ./phantom-out/.
-#include "apps/common/atomic_file.h"
+#include "apps/common/png.h"
 #include "apps/common/cli.h"
 #include "apps/phantom-hmd/demo_frame.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "engine/graph/dump.h"
+#include "engine/io/atomic_file.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -57,7 +58,7 @@ apps::DemoSize parseSize(const std::string& text, bool stereo) {
 
 void writeGraphDump(const std::filesystem::path& path, const graph::Executor& executor) {
     const bool dot = path.extension() == ".dot" || path.extension() == ".gv";
-    apps::writeFileAtomically(path, dot ? graph::dumpDot(executor.graph(), executor.compiled())
+    io::writeFileAtomically(path, dot ? graph::dumpDot(executor.graph(), executor.compiled())
                                         : graph::dumpText(executor.graph(), executor.compiled()));
     std::printf("graph written to %s\n", path.c_str());
 }
@@ -106,7 +107,7 @@ int run(const Options& options, const apps::DemoSize& size) {
     if (options.frames > 0) writeOutputImages(options.out, size, demo.readback(lastSlot));
     if (!options.stats.empty()) {
         nlohmann::json json = stats.toJson(context.deviceName(), size.width, size.height, size.views, executor);
-        apps::writeFileAtomically(options.stats, json.dump(2) + "\n");
+        io::writeFileAtomically(options.stats, json.dump(2) + "\n");
         std::printf("stats written to %s\n", options.stats.c_str());
     }
     if (context.validationMessageCount() > 0) {

@@ -1,12 +1,12 @@
 #include "engine/bake/transfer_file.h"
 
 #include "engine/bake/transfer_bake.h"
+#include "engine/io/atomic_file.h"
 
 #include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace phantom::bake {
 namespace {
@@ -79,22 +79,7 @@ void writeBakeFile(const std::filesystem::path& path, const BakeFile& file) {
     putHeader(w, file.header);
     for (float f : file.payload) w.put(f);
     w.put(fnv1a(w.bytes, w.bytes.size()));
-    std::filesystem::path temporary = path;
-    temporary += ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(w.bytes.data(), static_cast<std::streamsize>(w.bytes.size()));
-        if (!out.flush()) {
-            std::filesystem::remove(temporary);
-            throw BakeFileError("cannot write bake file '" + path.string() + "'");
-        }
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, path, error);
-    if (error) {
-        std::filesystem::remove(temporary);
-        throw BakeFileError("cannot write bake file '" + path.string() + "': " + error.message());
-    }
+    io::writeFileAtomically(path, w.bytes);
 }
 
 BakeFile readBakeFile(const std::filesystem::path& path) {

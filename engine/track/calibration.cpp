@@ -1,10 +1,10 @@
 #include "engine/track/calibration.h"
 
+#include "engine/io/atomic_file.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <unistd.h>
 
 namespace phantom::track {
 
@@ -51,22 +51,14 @@ Calibration readCalibration(const std::filesystem::path& path) {
 }
 
 void writeCalibration(const std::filesystem::path& path, const Calibration& calibration) {
-    std::filesystem::path temporary = path;
-    temporary += ".tmp" + std::to_string(::getpid()) + path.extension().string();
-    {
+    io::writeThroughTemporary(path, [&](const std::filesystem::path& temporary) {
         cv::FileStorage file(temporary.string(), cv::FileStorage::WRITE);
         if (!file.isOpened()) throw CalibrationError("cannot write calibration '" + path.string() + "'");
         file << "image_width" << calibration.width << "image_height" << calibration.height;
         file << "camera_matrix" << cv::Mat(calibration.cameraMatrix);
         file << "distortion_coefficients" << cv::Mat(calibration.distortion, true);
         file << "avg_reprojection_error" << calibration.rmsError;
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, path, error);
-    if (error) {
-        std::filesystem::remove(temporary);
-        throw CalibrationError("cannot write calibration '" + path.string() + "': " + error.message());
-    }
+    });
 }
 
 void checkFrameSize(const Calibration& calibration, const std::string& source, int width, int height) {

@@ -1,10 +1,11 @@
 #include "engine/track/phantom_trace.h"
 
+#include "engine/io/atomic_file.h"
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <unistd.h>
+#include <sstream>
 
 namespace phantom::track {
 namespace {
@@ -145,24 +146,17 @@ scene::Mesh planarMesh(const std::vector<cv::Point2d>& polygon, double maxEdge) 
 }
 
 void writeObj(const std::string& path, const scene::Mesh& mesh) {
-    const std::string temporary = path + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary);
-        out.precision(9);
-        out << "# phantom traced from a marker plane (metres, marker frame)\n";
-        for (const auto& p : mesh.positions) out << "v " << p.x << " " << p.y << " " << p.z << "\n";
-        for (const auto& n : mesh.normals) out << "vn " << n.x << " " << n.y << " " << n.z << "\n";
-        for (size_t t = 0; t < mesh.indices.size(); t += 3) {
-            out << "f";
-            for (int k = 0; k < 3; ++k) out << " " << mesh.indices[t + k] + 1 << "//" << mesh.indices[t + k] + 1;
-            out << "\n";
-        }
-        if (!out.flush()) {
-            std::filesystem::remove(temporary);
-            throw TraceError("cannot write mesh '" + path + "'");
-        }
+    std::ostringstream out;
+    out.precision(9);
+    out << "# phantom traced from a marker plane (metres, marker frame)\n";
+    for (const auto& p : mesh.positions) out << "v " << p.x << " " << p.y << " " << p.z << "\n";
+    for (const auto& n : mesh.normals) out << "vn " << n.x << " " << n.y << " " << n.z << "\n";
+    for (size_t t = 0; t < mesh.indices.size(); t += 3) {
+        out << "f";
+        for (int k = 0; k < 3; ++k) out << " " << mesh.indices[t + k] + 1 << "//" << mesh.indices[t + k] + 1;
+        out << "\n";
     }
-    std::filesystem::rename(temporary, path);
+    io::writeFileAtomically(path, out.str());
 }
 
 }  // namespace phantom::track
