@@ -1,5 +1,6 @@
 // Rotation of coefficients, the clamped-cosine bands against Ramamoorthi & Hanrahan's published
 // constants, windows, and sun extraction keeping irradiance non-negative under a 1e5 sun.
+#include "engine/reference/irradiance_reference.h"
 #include "engine/sh/basis.h"
 #include "engine/sh/irradiance.h"
 #include "engine/sh/quadrature.h"
@@ -118,9 +119,8 @@ Probe sunnySky(double sunRadiance) {
 
 double minimumIrradiance(const ShRgb& irradianceSh, const std::optional<DirectionalLight>& sun) {
     double lowest = 1e300;
-    for (int i = 0; i < 2000; ++i) {
-        const double z = 1 - (i + 0.5) / 1000.0, ring = std::sqrt(std::max(0.0, 1 - z * z)), phi = i * 2.399963229728653;
-        lowest = std::min(lowest, irradiance(irradianceSh, sun, {ring * std::cos(phi), ring * std::sin(phi), z}).x);
+    for (const glm::dvec3& normal : reference::spreadNormals(2000)) {
+        lowest = std::min(lowest, irradiance(irradianceSh, sun, normal).x);
     }
     return lowest;
 }
