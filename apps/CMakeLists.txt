@@ -15,9 +15,11 @@ target_link_libraries(phantom-hmd PRIVATE phantom_hmd_lib)
 add_executable(phantom-conformance
   phantom-conformance/case_aliasing.cpp
   phantom-conformance/case_async_vertex.cpp
+  phantom-conformance/case_camera_undistort.cpp
   phantom-conformance/case_frames_in_flight.cpp
   phantom-conformance/case_list.cpp
   phantom-conformance/case_passes.cpp
+  phantom-conformance/case_phantom_quads.cpp
   phantom-conformance/case_receiver_shadow.cpp
   phantom-conformance/case_sh_projection.cpp
   phantom-conformance/case_sh_vertex_lighting.cpp
@@ -27,7 +29,8 @@ add_executable(phantom-conformance
   phantom-conformance/main.cpp
   phantom-conformance/reference_raster.cpp
   phantom-conformance/run_one_frame.cpp)
-target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib phantom_bake phantom_sh)
+target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib phantom_bake phantom_sh phantom_track opencv_imgcodecs
+  opencv_imgproc)
 target_compile_definitions(phantom-conformance PRIVATE PHANTOM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 add_executable(phantom-bake

@@ -71,7 +71,8 @@ if(NOT PHANTOM_CORE_ONLY)
     track/camera_projection.cpp
     track/phantom_trace.cpp
     track/tag_detector.cpp
-    track/tag_pose.cpp)
+    track/tag_pose.cpp
+    track/undistort_map.cpp)
   target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE phantom_io opencv_imgproc opencv_imgcodecs opencv_calib3d apriltag::apriltag)
 endif()

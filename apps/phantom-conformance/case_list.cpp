@@ -21,4 +21,11 @@ std::vector<ConformanceCase> environmentLightingCases() {
     };
 }
 
+std::vector<ConformanceCase> realWorldCases() {
+    return {
+        {"camera_undistort_matches_opencv", runCameraUndistortMatchesOpenCv, false},
+        {"phantom_quads_cover_duckietown_tags", runPhantomQuadsCoverDuckietownTags, false},
+    };
+}
+
 }  // namespace phantom::conformance

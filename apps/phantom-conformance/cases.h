@@ -20,4 +20,7 @@ CaseResult runShVertexLightingBunny(vk::Context& context);
 CaseResult runReceiverShadowAttenuation(vk::Context& context);
 CaseResult runShProjectionGpuMatchesCpu(vk::Context& context);
 
+CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context);
+CaseResult runPhantomQuadsCoverDuckietownTags(vk::Context& context);
+
 }  // namespace phantom::conformance

@@ -34,13 +34,13 @@ DemoFrame::DemoFrame(vk::Context& context, const DemoSize& size, uint32_t frames
       size_(size),
       linearize_(context),
       spin_(context),
-      composite_(context, kOutputFormat, size.views > 1 ? (1u << size.views) - 1 : 0) {
+      composite_(context, kOutputFormat, size.views > 1 ? (1u << size.views) - 1 : 0),
+      camera_(context, size.width, size.height, framesInFlight),
+      cameraFrame_(size_t{size.width} * size.height * 4) {
     const VkDeviceSize frameBytes = VkDeviceSize{size.width} * size.height * 4;
     for (uint32_t i = 0; i < framesInFlight; ++i) {
         const std::string suffix = "#" + std::to_string(i);
         SlotResources slot;
-        slot.staging = vk::Buffer(context, {frameBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::HostAccess::Upload, {}},
-                                  "camera_staging" + suffix);
         vk::ImageInfo output{kOutputFormat, size.width, size.height, size.views, 1,
                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, {}};
         slot.output = vk::Image(context, output, "output" + suffix);
@@ -55,8 +55,6 @@ GraphDecl DemoFrame::buildGraph() {
     GraphBuilder graph(size_.views);
     // Every import is owned by one frame slot; the slot is reused only after the host saw its last
     // frame complete. The initial states chain each frame after the same slot's previous one.
-    ImportDesc staging;
-    staging.bufferUsage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     ImportDesc output;
     output.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     output.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
@@ -65,11 +63,10 @@ GraphDecl DemoFrame::buildGraph() {
     readback.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
     readback.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
 
-    ResourceRef stagingRef = graph.importBuffer("camera_staging", slots_[0].staging.size(), staging);
+    ResourceRef stagingRef = camera_.import(graph);
     ResourceRef outputRef =
         graph.importImage("output", {kOutputFormat, size_.width, size_.height, 1, size_.views > 1}, output);
     ResourceRef readbackRef = graph.importBuffer("readback", slots_[0].readback.size(), readback);
-    stagingId_ = stagingRef.id;
     outputId_ = outputRef.id;
     readbackId_ = readbackRef.id;
 
@@ -84,9 +81,10 @@ GraphDecl DemoFrame::buildGraph() {
 
 std::chrono::steady_clock::time_point DemoFrame::prepare(Executor& executor, uint32_t slot, uint64_t frameIndex) {
     SlotResources& resources = slots_[slot];
-    generateCameraFrame(frameIndex, size_.width, size_.height, static_cast<uint8_t*>(resources.staging.mapped()));
+    generateCameraFrame(frameIndex, size_.width, size_.height, cameraFrame_.data());
     const auto captured = std::chrono::steady_clock::now();
-    executor.bindBuffer(stagingId_, resources.staging.handle());
+    camera_.write(slot, cameraFrame_.data(), size_t{size_.width} * 4, passes::PixelLayout::RGBA8);
+    camera_.bind(executor, slot);
     executor.bindImage(outputId_, {resources.output.handle(), resources.output.view(), resources.output.info()});
     executor.bindBuffer(readbackId_, resources.readback.handle());
     return captured;

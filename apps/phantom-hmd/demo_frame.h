@@ -6,6 +6,7 @@
 #include "engine/graph/execute.h"
 #include "engine/vk/resources.h"
 #include "passes/camera_linearize.h"
+#include "passes/camera_staging_ring.h"
 #include "passes/composite.h"
 #include "passes/spin_triangle.h"
 
@@ -38,7 +39,6 @@ public:
 
 private:
     struct SlotResources {
-        vk::Buffer staging;
         vk::Image output;
         vk::Buffer readback;
     };
@@ -47,8 +47,10 @@ private:
     passes::CameraLinearizePass linearize_;
     passes::SpinTrianglePass spin_;
     passes::CompositePass composite_;
+    passes::CameraStagingRing camera_;
+    std::vector<uint8_t> cameraFrame_;
     std::vector<SlotResources> slots_;
-    uint32_t stagingId_ = 0, outputId_ = 0, readbackId_ = 0;
+    uint32_t outputId_ = 0, readbackId_ = 0;
 };
 
 }  // namespace phantom::apps
