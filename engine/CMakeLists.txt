@@ -47,13 +47,14 @@ if(NOT PHANTOM_CORE_ONLY)
   # CPU references of what the passes compute (tests and accuracy figures).
   add_library(phantom_reference STATIC
     reference/irradiance_reference.cpp
+    reference/shadow_reference.cpp
     reference/transfer_reference.cpp)
-  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene)
+  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene PRIVATE phantom_bake embree)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)
   # Meshes from files (assimp) and the Embree bake of SH transfer.
-  add_library(phantom_scene STATIC scene/mesh.cpp scene/mesh_topology.cpp)
+  add_library(phantom_scene STATIC scene/mesh.cpp scene/mesh_topology.cpp scene/shadow_caster.cpp)
   target_include_directories(phantom_scene PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_scene PUBLIC glm::glm PRIVATE assimp::assimp)
 

@@ -72,3 +72,14 @@ add_executable(phantom_scene_tests scene/mesh_test.cpp)
 target_link_libraries(phantom_scene_tests PRIVATE phantom_scene GTest::gtest_main)
 target_compile_definitions(phantom_scene_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_scene_tests DISCOVERY_TIMEOUT 60)
+
+# Stencil shadow volumes on the CPU: the Embree shadow mask against analytic shadows, shadow casters
+# from meshes, z-pass/z-fail and the light scissor against brute force.
+add_executable(phantom_shadow_tests
+  shadow/shadow_caster_test.cpp
+  shadow/shadow_reference_test.cpp
+  shadow/shadow_volume_choice_test.cpp)
+target_include_directories(phantom_shadow_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_shadow_tests PRIVATE phantom_reference phantom_scene glm::glm GTest::gtest_main)
+target_compile_definitions(phantom_shadow_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_shadow_tests DISCOVERY_TIMEOUT 60)
