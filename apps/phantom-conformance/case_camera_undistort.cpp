@@ -26,6 +26,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace phantom::conformance {
@@ -39,6 +40,16 @@ constexpr double kHalfRounding = 4.9e-4;  // 2^-11, rounded up
 
 double srgbToLinear(double encoded) {
     return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
+template <typename Call>
+bool rejects(Call&& call) {
+    try {
+        call();
+    } catch (const std::invalid_argument&) {
+        return true;
+    }
+    return false;
 }
 
 float halfAt(const vk::Buffer& buffer, size_t index) {
@@ -124,14 +135,28 @@ CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context) {
         }
     }
 
+    // Bad input is refused with an error, never uploaded: a slot out of range, rows shorter than the
+    // frame, no pixels, a table of the wrong size, a non-finite table entry.
+    std::vector<float> badTable = map.sourcePositions;
+    badTable[7] = std::numeric_limits<float>::quiet_NaN();
+    const bool badInputRejected =
+        rejects([&] { ring.write(2, crop.data, crop.step[0], passes::PixelLayout::BGR8); }) &&
+        rejects([&] { ring.write(0, crop.data, size_t{width} * 3 - 1, passes::PixelLayout::BGR8); }) &&
+        rejects([&] { ring.write(0, crop.data, size_t{width} * 3, passes::PixelLayout::RGBA8); }) &&
+        rejects([&] { ring.write(0, nullptr, crop.step[0], passes::PixelLayout::BGR8); }) &&
+        rejects([&] { passes::CameraUndistortPass(context, width, height + 1, map.sourcePositions); }) &&
+        rejects([&] { passes::CameraUndistortPass(context, width, height, badTable); });
+
     CaseResult result;
     result.error = undistortError;
     result.tolerance = 2e-3 + kHalfRounding;
-    result.passed = undistortError <= result.tolerance && linearError <= kHalfRounding && borderPixels > 0;
+    result.passed = undistortError <= result.tolerance && linearError <= kHalfRounding && borderPixels > 0 &&
+                    badInputRejected;
     result.detail = "left01.jpg crop " + std::to_string(kCropWidth) + "x" + std::to_string(kCropHeight) +
                     ": undistort max abs error " + std::to_string(undistortError) + " (linear), " +
                     std::to_string(borderPixels) + " border px; linearise max abs error " +
-                    std::to_string(linearError) + " (tolerance " + std::to_string(kHalfRounding) + ")";
+                    std::to_string(linearError) + " (tolerance " + std::to_string(kHalfRounding) + "); bad input " +
+                    (badInputRejected ? "rejected" : "NOT rejected");
     return result;
 }
 
