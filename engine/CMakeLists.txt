@@ -70,10 +70,18 @@ if(NOT PHANTOM_CORE_ONLY)
   add_library(phantom_track STATIC
     track/calibration.cpp
     track/camera_projection.cpp
+    track/capture.cpp
+    track/capture_thread.cpp
+    track/demo_camera.cpp
+    track/marker_map.cpp
     track/phantom_trace.cpp
+    track/pose_filter.cpp
+    track/synthetic_tag.cpp
     track/tag_detector.cpp
     track/tag_pose.cpp
+    track/tracker.cpp
+    track/tracking_state.cpp
     track/undistort_map.cpp)
   target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE phantom_io opencv_imgproc opencv_imgcodecs opencv_calib3d apriltag::apriltag)
+  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE phantom_io opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d apriltag::apriltag Threads::Threads)
 endif()

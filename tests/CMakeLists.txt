@@ -60,6 +60,15 @@ target_link_libraries(phantom_track_tests PRIVATE phantom_track opencv_imgcodecs
 target_compile_definitions(phantom_track_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_track_tests DISCOVERY_TIMEOUT 60)
 
+# Capture, the capture thread, marker maps, smoothing, tracking loss and the tracker: against frames
+# written here, the demo camera's closed-form orbit, synthetic photos of the real tag36h11 patterns
+# and the closed forms of a first-order low-pass.
+add_executable(phantom_tracking_tests track/capture_test.cpp track/capture_thread_test.cpp track/marker_map_test.cpp
+  track/pose_filter_test.cpp track/tracking_state_test.cpp track/tracker_test.cpp)
+target_link_libraries(phantom_tracking_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_videoio opencv_calib3d GTest::gtest_main)
+target_compile_definitions(phantom_tracking_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_tracking_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(phantom_trace_cli_tests apps/trace_cli_test.cpp)
 target_include_directories(phantom_trace_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_trace_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)

@@ -1,0 +1,221 @@
+#include "engine/track/capture.h"
+
+#include "engine/track/demo_camera.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <regex>
+
+namespace phantom::track {
+
+CaptureSource::~CaptureSource() = default;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sizeText(cv::Size size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
+
+CapturedFrame stamped(cv::Mat image, uint64_t sequence) {
+    return CapturedFrame{std::move(image), sequence, std::chrono::steady_clock::now()};
+}
+
+// Cameras and videos may deliver grey or BGRA frames; every consumer gets BGR.
+cv::Mat asBgr(const cv::Mat& image) {
+    if (image.channels() == 3) return image;
+    cv::Mat bgr;
+    cv::cvtColor(image, bgr, image.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
+    return bgr;
+}
+
+cv::Mat readImage(const std::string& path, const std::string& spec) {
+    if (!fs::exists(path)) throw CaptureError(spec + ": no such file '" + path + "'");
+    cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+    if (image.empty()) throw CaptureError(spec + ": '" + path + "' is not a readable image");
+    return image;
+}
+
+class StillImage final : public CaptureSource {
+public:
+    explicit StillImage(const std::string& path) : path_(path), image_(readImage(path, path)) {}
+    std::optional<CapturedFrame> read() override { return stamped(image_.clone(), next_++); }
+    std::string describe() const override { return "image " + path_ + " (" + sizeText(frameSize()) + ")"; }
+    bool live() const override { return false; }
+    cv::Size frameSize() const override { return image_.size(); }
+
+private:
+    std::string path_;
+    cv::Mat image_;
+    uint64_t next_ = 0;
+};
+
+// A pattern with one printf integer field, %d or %0Nd.
+struct SequencePattern {
+    std::string prefix, suffix;
+    int width = 0;
+    bool zeroPadded = false;
+
+    std::string path(uint64_t index) const {
+        std::string digits = std::to_string(index);
+        if (digits.size() < static_cast<size_t>(width)) digits.insert(0, static_cast<size_t>(width) - digits.size(), zeroPadded ? '0' : ' ');
+        return prefix + digits + suffix;
+    }
+};
+
+std::optional<SequencePattern> parsePattern(const std::string& spec) {
+    static const std::regex field(R"(%(0?)(\d*)d)");
+    std::smatch m;
+    if (!std::regex_search(spec, m, field)) return std::nullopt;
+    const std::string suffix = m.suffix().str();
+    if (suffix.find('%') != std::string::npos || m.prefix().str().find('%') != std::string::npos) {
+        throw CaptureError(spec + ": an image-sequence pattern needs exactly one %d field");
+    }
+    SequencePattern pattern;
+    pattern.prefix = m.prefix().str();
+    pattern.suffix = suffix;
+    pattern.zeroPadded = m[1].length() > 0;
+    pattern.width = m[2].length() > 0 ? std::stoi(m[2].str()) : 0;
+    return pattern;
+}
+
+class ImageSequence final : public CaptureSource {
+public:
+    ImageSequence(const std::string& spec, SequencePattern pattern) : spec_(spec), pattern_(std::move(pattern)) {
+        if (fs::exists(pattern_.path(0))) {
+            first_ = 0;
+        } else if (fs::exists(pattern_.path(1))) {
+            first_ = 1;
+        } else {
+            throw CaptureError(spec + ": no file matches the pattern (tried '" + pattern_.path(0) + "' and '" + pattern_.path(1) + "')");
+        }
+        pending_ = readImage(pattern_.path(first_), spec_);
+        size_ = pending_.size();
+    }
+
+    std::optional<CapturedFrame> read() override {
+        const uint64_t index = first_ + next_;
+        cv::Mat image;
+        if (next_ == 0) {
+            image = std::move(pending_);
+        } else {
+            const std::string path = pattern_.path(index);
+            if (!fs::exists(path)) return std::nullopt;
+            image = readImage(path, spec_);
+            if (image.size() != size_) {
+                throw CaptureError(spec_ + ": '" + path + "' is " + sizeText(image.size()) + " but the sequence began at " + sizeText(size_));
+            }
+        }
+        return stamped(std::move(image), next_++);
+    }
+
+    std::string describe() const override {
+        return "image sequence " + spec_ + " from index " + std::to_string(first_) + " (" + sizeText(size_) + ")";
+    }
+    bool live() const override { return false; }
+    cv::Size frameSize() const override { return size_; }
+
+private:
+    std::string spec_;
+    SequencePattern pattern_;
+    uint64_t first_ = 0;
+    uint64_t next_ = 0;
+    cv::Mat pending_;
+    cv::Size size_;
+};
+
+// A video file or a camera: the first frame is read on opening, so that an empty video or a
+// camera that opens but delivers nothing fails there, and the frame size is known.
+class VideoStream final : public CaptureSource {
+public:
+    VideoStream(std::string name, cv::VideoCapture capture, bool isCamera) : name_(std::move(name)), capture_(std::move(capture)), camera_(isCamera) {
+        cv::Mat first;
+        if (!capture_.read(first) || first.empty()) {
+            throw CaptureError(name_ + (camera_ ? ": the camera opened but delivered no frame" : ": the video has no frame that can be read"));
+        }
+        pending_ = asBgr(first);
+        size_ = pending_.size();
+    }
+
+    std::optional<CapturedFrame> read() override {
+        cv::Mat image;
+        if (next_ == 0) {
+            image = std::move(pending_);
+        } else {
+            cv::Mat raw;
+            if (!capture_.read(raw) || raw.empty()) {
+                if (camera_) throw CaptureError(name_ + ": the camera stopped delivering frames");
+                return std::nullopt;
+            }
+            image = asBgr(raw);
+            if (image.size() != size_) {
+                throw CaptureError(name_ + ": frame " + std::to_string(next_) + " is " + sizeText(image.size()) + " but the stream began at " + sizeText(size_));
+            }
+        }
+        return stamped(std::move(image), next_++);
+    }
+
+    std::string describe() const override { return (camera_ ? "camera " : "video ") + name_ + " (" + sizeText(size_) + ")"; }
+    bool live() const override { return camera_; }
+    cv::Size frameSize() const override { return size_; }
+
+private:
+    std::string name_;
+    cv::VideoCapture capture_;
+    bool camera_;
+    uint64_t next_ = 0;
+    cv::Mat pending_;
+    cv::Size size_;
+};
+
+std::optional<int> parseInteger(const std::string& text) {
+    if (text.empty() || text.size() > 6 || !std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); })) {
+        return std::nullopt;
+    }
+    return std::stoi(text);
+}
+
+std::unique_ptr<CaptureSource> openCamera(const std::string& spec) {
+    const std::optional<int> index = parseInteger(spec.substr(4));
+    if (!index) throw CaptureError(spec + ": a camera is cam:N with N a camera index (cam:0 is /dev/video0)");
+    const std::string device = "/dev/video" + std::to_string(*index);
+    if (!fs::exists(device)) throw CaptureError(spec + ": no camera (" + device + " does not exist)");
+    cv::VideoCapture capture(*index, cv::CAP_V4L2);
+    if (!capture.isOpened()) throw CaptureError(spec + ": no camera could be opened at " + device + " (V4L2)");
+    return std::make_unique<VideoStream>(spec, std::move(capture), true);
+}
+
+std::unique_ptr<CaptureSource> openDemo(const std::string& spec) {
+    if (spec == "demo") return openDemoCamera(cv::Size(640, 480));
+    static const std::regex sized(R"(demo:(\d{1,5})x(\d{1,5}))");
+    std::smatch m;
+    if (!std::regex_match(spec, m, sized)) throw CaptureError(spec + ": the demo camera is 'demo' or 'demo:WxH' (for example demo:1280x720)");
+    return openDemoCamera(cv::Size(std::stoi(m[1].str()), std::stoi(m[2].str())));
+}
+
+bool isImageFile(const std::string& path) {
+    std::string extension = fs::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    static const char* const kImageExtensions[] = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp", ".pgm", ".ppm", ".pnm", ".exr", ".hdr"};
+    return std::any_of(std::begin(kImageExtensions), std::end(kImageExtensions), [&](const char* e) { return extension == e; });
+}
+
+}  // namespace
+
+std::unique_ptr<CaptureSource> openCapture(const std::string& spec) {
+    if (spec.empty()) throw CaptureError("the capture input is empty (an image, a pattern like frames/%04d.png, a video, cam:N or demo)");
+    if (spec == "demo" || spec.rfind("demo:", 0) == 0) return openDemo(spec);
+    if (spec.rfind("cam:", 0) == 0) return openCamera(spec);
+    if (std::optional<SequencePattern> pattern = parsePattern(spec)) return std::make_unique<ImageSequence>(spec, std::move(*pattern));
+    if (isImageFile(spec)) return std::make_unique<StillImage>(spec);
+    if (!fs::exists(spec)) throw CaptureError(spec + ": no such file");
+    cv::VideoCapture capture(spec, cv::CAP_ANY);
+    if (!capture.isOpened()) throw CaptureError(spec + ": cannot be opened as a video (OpenCV VideoCapture)");
+    return std::make_unique<VideoStream>(spec, std::move(capture), false);
+}
+
+}  // namespace phantom::track

@@ -1,0 +1,115 @@
+#include "engine/track/demo_camera.h"
+
+#include "engine/track/synthetic_tag.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace phantom::track {
+
+namespace {
+
+constexpr double kTableHalfWidth = 0.25;  // metres
+constexpr unsigned char kBackground = 70, kTable = 200;
+constexpr double kBlurPixels = 0.6;
+constexpr double kNoiseLevels = 1.5;
+
+cv::Vec3d orbitTarget(double seconds) {
+    const double twoPi = 2 * std::numbers::pi;
+    return {0.015 * std::sin(twoPi * seconds / 13), 0.015 * std::cos(twoPi * seconds / 11), 0};
+}
+
+class DemoCamera final : public CaptureSource {
+public:
+    explicit DemoCamera(cv::Size size) : size_(size) {}
+
+    std::optional<CapturedFrame> read() override {
+        CapturedFrame frame;
+        frame.sequence = next_++;
+        frame.image = renderDemoFrame(frame.sequence, size_);
+        frame.captureTime = std::chrono::steady_clock::now();
+        return frame;
+    }
+
+    std::string describe() const override {
+        return "demo: synthetic camera orbiting a tag36h11 marker, " + std::to_string(size_.width) + "x" + std::to_string(size_.height);
+    }
+    bool live() const override { return false; }
+    cv::Size frameSize() const override { return size_; }
+
+private:
+    cv::Size size_;
+    uint64_t next_ = 0;
+};
+
+}  // namespace
+
+cv::Mat renderDemoFrame(uint64_t sequence, cv::Size size) {
+    static const cv::Mat pattern = tag36h11Pattern(kDemoTagId);
+    const Calibration calibration = demoCalibration(size);
+    const Pose pose = demoTruePose(sequence);
+    cv::Mat gray(size, CV_8UC1, cv::Scalar(kBackground));
+    const std::array<cv::Point2d, 4> table = projectTagCorners(2 * kTableHalfWidth, pose, calibration);
+    // fillConvexPoly takes fixed-point vertices: 4 fractional bits keep the edge sub-pixel.
+    constexpr int kShift = 4;
+    std::array<cv::Point, 4> vertices;
+    for (size_t i = 0; i < table.size(); ++i) {
+        vertices[i] = cv::Point(static_cast<int>(std::lround(table[i].x * (1 << kShift))), static_cast<int>(std::lround(table[i].y * (1 << kShift))));
+    }
+    cv::fillConvexPoly(gray, vertices.data(), static_cast<int>(vertices.size()), cv::Scalar(kTable), cv::LINE_AA, kShift);
+    drawTag(gray, pattern, kDemoTagSize, pose, calibration);
+    cv::GaussianBlur(gray, gray, cv::Size(0, 0), kBlurPixels);
+    cv::Mat noise(size, CV_16SC1), noisy;
+    cv::RNG rng(sequence + 1);
+    rng.fill(noise, cv::RNG::NORMAL, 0, kNoiseLevels);
+    gray.convertTo(noisy, CV_16SC1);
+    noisy += noise;
+    noisy.convertTo(gray, CV_8UC1);
+    cv::Mat bgr;
+    cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+    return bgr;
+}
+
+Calibration demoCalibration(cv::Size size) {
+    Calibration calibration;
+    const double focal = 0.9 * size.width;
+    calibration.cameraMatrix = cv::Matx33d(focal, 0, (size.width - 1) / 2.0, 0, focal, (size.height - 1) / 2.0, 0, 0, 1);
+    calibration.distortion = {0, 0, 0, 0, 0};
+    calibration.width = size.width;
+    calibration.height = size.height;
+    return calibration;
+}
+
+Pose demoTruePose(uint64_t sequence) {
+    // A slow orbit: once round in 40 s, tilted 25 to 45 degrees from the table's normal (never
+    // frontal, where a single tag's pose is ambiguous), 0.52 to 0.68 m from the tag.
+    const double twoPi = 2 * std::numbers::pi;
+    const double seconds = static_cast<double>(sequence) / kDemoFps;
+    const double azimuth = twoPi * seconds / 40;
+    const double elevation = (55 + 10 * std::sin(twoPi * seconds / 23)) * std::numbers::pi / 180;
+    const double distance = 0.6 + 0.08 * std::sin(twoPi * seconds / 17);
+    const cv::Vec3d target = orbitTarget(seconds);
+    const cv::Vec3d eye = target + distance * cv::Vec3d(std::cos(elevation) * std::cos(azimuth),
+                                                        std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+    // OpenCV's camera frame: z forward, y down the image (the table's normal appears up), x = y cross z.
+    const cv::Vec3d forward = cv::normalize(target - eye);
+    const cv::Vec3d up(0, 0, 1);
+    const cv::Vec3d down = -cv::normalize(up - up.dot(forward) * forward);
+    const cv::Vec3d right = down.cross(forward);
+    Pose pose;
+    pose.rotation = cv::Matx33d(right[0], right[1], right[2], down[0], down[1], down[2], forward[0], forward[1], forward[2]);
+    pose.translation = -(pose.rotation * eye);
+    return pose;
+}
+
+std::unique_ptr<CaptureSource> openDemoCamera(cv::Size size) {
+    if (size.width < 64 || size.height < 64) {
+        throw CaptureError("demo:" + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                           ": the demo camera needs at least 64x64 pixels");
+    }
+    return std::make_unique<DemoCamera>(size);
+}
+
+}  // namespace phantom::track
