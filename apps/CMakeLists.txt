@@ -9,8 +9,16 @@ add_library(phantom_hmd_lib STATIC
   phantom-hmd/run_stats.cpp)
 target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json)
 
+# The scene runtime: capture, tracking, and the scene's frame (OpenCV and the engine's loaders).
+add_library(phantom_scene_runtime STATIC
+  phantom-hmd/scene_assets.cpp
+  phantom-hmd/scene_frame.cpp
+  phantom-hmd/scene_run.cpp)
+target_link_libraries(phantom_scene_runtime PUBLIC phantom_hmd_lib phantom_scene_file phantom_track phantom_bake phantom_sh
+  opencv_imgcodecs)
+
 add_executable(phantom-hmd phantom-hmd/main.cpp)
-target_link_libraries(phantom-hmd PRIVATE phantom_hmd_lib)
+target_link_libraries(phantom-hmd PRIVATE phantom_scene_runtime)
 
 add_executable(phantom-conformance
   phantom-conformance/case_aliasing.cpp
@@ -39,6 +47,6 @@ add_executable(phantom-bake
   phantom-bake/probe_command.cpp)
 target_link_libraries(phantom-bake PRIVATE phantom_bake phantom_sh phantom_app_common nlohmann_json::nlohmann_json)
 
-add_executable(phantom-trace phantom-trace/main.cpp)
+add_executable(phantom-trace phantom-trace/main.cpp phantom-trace/polygon_window.cpp)
 target_link_libraries(phantom-trace PRIVATE phantom_track phantom_app_common nlohmann_json::nlohmann_json opencv_imgcodecs
-  opencv_calib3d)
+  opencv_calib3d opencv_highgui)

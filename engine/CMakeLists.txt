@@ -85,3 +85,9 @@ if(NOT PHANTOM_CORE_ONLY)
   target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE phantom_io opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d apriltag::apriltag Threads::Threads)
 endif()
+
+if(NOT PHANTOM_CORE_ONLY)
+  # Scene files (JSON): camera, input, markers, phantoms, probe, virtual objects, receivers.
+  add_library(phantom_scene_file STATIC scene/scene_file.cpp)
+  target_link_libraries(phantom_scene_file PUBLIC phantom_track glm::glm PRIVATE nlohmann_json::nlohmann_json)
+endif()

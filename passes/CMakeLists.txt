@@ -5,6 +5,8 @@ add_library(phantom_passes STATIC
   camera_undistort.cpp
   camera_upload.cpp
   composite.cpp
+  fullscreen_image.cpp
+  phantom_depth.cpp
   readback.cpp
   receiver_shadow.cpp
   sh_projection.cpp

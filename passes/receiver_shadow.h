@@ -9,6 +9,7 @@
 
 #include "engine/graph/builder.h"
 #include "engine/vk/pipelines.h"
+#include "passes/draw_mesh.h"
 
 #include <glm/glm.hpp>
 
@@ -30,6 +31,10 @@ public:
     ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat);
     graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
                            graph::ResourceRef lighting, const glm::mat4& transform, uint32_t bands);
+    // The same with this frame's transform asked for while recording (nothing drawn without one).
+    graph::ResourceRef addLive(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
+                               graph::ResourceRef lighting, LiveTransform transform, uint32_t bands,
+                               const std::string& name = "receiver_shadow");
 
 private:
     vk::PipelineLayout layout_;

@@ -35,33 +35,68 @@ vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat
 
 ShVertexLightingPass::ShVertexLightingPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
                                            VkPrimitiveTopology topology)
-    : layout_(context,
+    : depthFormat_(depthFormat),
+      layout_(context,
               {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "sh_vertex_lighting.layout"),
       pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat, topology), "sh_vertex_lighting") {}
 
-ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, const ShObject& object,
-                                      ResourceRef lighting, const ShDraw& draw, LoadOp load, const std::string& name) {
+void ShVertexLightingPass::checkBands(const ShObject& object, const ShDraw& draw) {
     if (draw.bands < 1 || draw.bands > object.bakedBands) {
         throw std::invalid_argument("SH lighting order " + std::to_string(draw.bands) + " is outside 1.." +
                                     std::to_string(object.bakedBands) + " (the baked order)");
     }
+}
+
+void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, uint32_t lighting, const ShDraw& draw,
+                                  const glm::mat4& transform) const {
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+    vk::DescriptorPush()
+        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer.id))
+        .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
+        .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+    const Push push{transform, glm::vec4(draw.albedo, 1.0f), draw.bands, object.transferStride};
+    vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+    drawMesh(ctx, object.positions, object.indices, object.vertexCount, object.indexCount);
+}
+
+namespace {
+
+void declareInputs(PassBuilder& pass, const ShObject& object, ResourceRef lighting) {
+    pass.read(object.positions, Access::VertexBuffer);
+    if (object.indices) pass.read(*object.indices, Access::IndexBuffer);
+    pass.read(object.transfer, Access::StorageReadGraphics);
+    pass.read(lighting, Access::StorageReadGraphics);
+}
+
+}  // namespace
+
+ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, const ShObject& object,
+                                      ResourceRef lighting, const ShDraw& draw, LoadOp load, const std::string& name) {
+    checkBands(object, draw);
+    if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": a pass with depth is added with addLive");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        pass.read(object.positions, Access::VertexBuffer);
-        if (object.indices) pass.read(*object.indices, Access::IndexBuffer);
-        pass.read(object.transfer, Access::StorageReadGraphics);
-        pass.read(lighting, Access::StorageReadGraphics);
+        declareInputs(pass, object, lighting);
         target = pass.write(target, Access::ColorAttachment, load, ClearValue{{0, 0, 0, 1}});
         return [this, object, lighting = lighting.id, draw](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            vk::DescriptorPush()
-                .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer.id))
-                .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
-                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-            const Push push{draw.transform, glm::vec4(draw.albedo, 1.0f), draw.bands, object.transferStride};
-            vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            drawMesh(ctx, object.positions, object.indices, object.vertexCount, object.indexCount);
+            record(ctx, object, lighting, draw, draw.transform);
+        };
+    });
+    return target;
+}
+
+ColorDepth ShVertexLightingPass::addLive(GraphBuilder& graph, ColorDepth target, const ShObject& object,
+                                         ResourceRef lighting, const ShDraw& draw, LiveTransform transform,
+                                         const std::string& name) {
+    checkBands(object, draw);
+    if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
+    graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        declareInputs(pass, object, lighting);
+        target.color = pass.write(target.color, Access::ColorAttachment);
+        target.depth = pass.write(target.depth, Access::DepthStencilAttachment);
+        return [this, object, lighting = lighting.id, draw, transform = std::move(transform)](PassContext& ctx) {
+            if (const std::optional<glm::mat4> now = transform()) record(ctx, object, lighting, draw, *now);
         };
     });
     return target;

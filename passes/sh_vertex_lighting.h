@@ -3,13 +3,14 @@
 //   reads:  positions (vertex buffer), indices (index buffer, optional), the object's transfer
 //           (storage buffer, from phantom-bake), the probe's SH coefficients (storage buffer, rgb in
 //           vec4 per coefficient)
-//   writes: the colour target (and tests against depth when the pass was made with a depth format)
+//   writes: the colour target, and the depth buffer it tests against when made with a depth format
 //   records: one draw per object, with the lighting order pushed as a constant (any order up to the
 //           baked one: the speed/accuracy knob)
 #pragma once
 
 #include "engine/graph/builder.h"
 #include "engine/vk/pipelines.h"
+#include "passes/draw_mesh.h"
 
 #include <glm/glm.hpp>
 
@@ -40,8 +41,17 @@ public:
     graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const ShObject& object,
                            graph::ResourceRef lighting, const ShDraw& draw,
                            graph::LoadOp load = graph::LoadOp::Load, const std::string& name = "sh_vertex_lighting");
+    // Drawn depth-tested against `depth` (the phantoms' depth: real objects hide virtual ones),
+    // with this frame's transform asked for while recording; `draw.transform` is unused.
+    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const ShObject& object, graph::ResourceRef lighting,
+                       const ShDraw& draw, LiveTransform transform, const std::string& name);
 
 private:
+    void record(const graph::PassContext& ctx, const ShObject& object, uint32_t lighting, const ShDraw& draw,
+                const glm::mat4& transform) const;
+    static void checkBands(const ShObject& object, const ShDraw& draw);
+
+    VkFormat depthFormat_;
     vk::PipelineLayout layout_;
     vk::Pipeline pipeline_;
 };

@@ -83,6 +83,12 @@ target_link_libraries(phantom_scene_tests PRIVATE phantom_scene GTest::gtest_mai
 target_compile_definitions(phantom_scene_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_scene_tests DISCOVERY_TIMEOUT 60)
 
+# Scene files: parsing, placements, and the errors that name the file and the field.
+add_executable(phantom_scene_file_tests scene/scene_file_test.cpp)
+target_link_libraries(phantom_scene_file_tests PRIVATE phantom_scene_file opencv_calib3d GTest::gtest_main)
+target_compile_definitions(phantom_scene_file_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_scene_file_tests DISCOVERY_TIMEOUT 60)
+
 # Stencil shadow volumes on the CPU: the Embree shadow mask against analytic shadows, shadow casters
 # from meshes, z-pass/z-fail and the light scissor against brute force.
 add_executable(phantom_shadow_tests
@@ -93,3 +99,15 @@ target_include_directories(phantom_shadow_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_shadow_tests PRIVATE phantom_reference phantom_scene glm::glm GTest::gtest_main)
 target_compile_definitions(phantom_shadow_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_shadow_tests DISCOVERY_TIMEOUT 60)
+
+# phantom-hmd --scene end to end on lavapipe: the demo scene against the demo camera's true pose,
+# tracking loss, an input that ends, and the errors for bad scenes and inputs.
+add_executable(phantom_hmd_scene_tests apps/hmd_scene_test.cpp)
+target_include_directories(phantom_hmd_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_hmd_scene_tests PRIVATE phantom_track GTest::gtest_main nlohmann_json::nlohmann_json
+  opencv_imgcodecs opencv_imgproc opencv_calib3d)
+target_compile_definitions(phantom_hmd_scene_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_hmd_scene_tests phantom-hmd phantom-bake)
+gtest_discover_tests(phantom_hmd_scene_tests DISCOVERY_TIMEOUT 60)

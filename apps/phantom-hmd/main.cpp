@@ -4,6 +4,7 @@
 #include "apps/common/cli.h"
 #include "apps/phantom-hmd/demo_frame.h"
 #include "apps/phantom-hmd/run_stats.h"
+#include "apps/phantom-hmd/scene_run.h"
 #include "engine/graph/dump.h"
 #include "engine/io/atomic_file.h"
 
@@ -26,6 +27,9 @@ struct Options {
     std::string dumpGraph;
     bool stereo = false;
     bool listDevices = false;
+    std::string scene;
+    std::string input;
+    double paceFps = 0;
 };
 
 const char* deviceTypeName(VkPhysicalDeviceType type) {
@@ -139,7 +143,21 @@ int main(int argc, char** argv) {
     app.add_option("--dump-graph", options.dumpGraph, "write the compiled frame graph (.dot: Graphviz, else text)");
     app.add_flag("--stereo", options.stereo, "two views rendered with multiview");
     app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices (index, name, type) and exit");
+    auto* scene = app.add_option("--scene", options.scene, "run a scene file (docs/scene-format.md)");
+    app.add_option("--input", options.input,
+                   "capture source, instead of the scene's: IMAGE, PATTERN_%04d.png, VIDEO, cam:N, demo[:WxH]")
+        ->needs(scene);
+    app.add_option("--pace", options.paceFps, "play a file input as a live camera at this many frames per second")
+        ->needs(scene)
+        ->check(CLI::PositiveNumber);
     return apps::runMain(app, argc, argv, [&] {
-        return options.listDevices ? listDevices() : run(options, parseSize(options.size, options.stereo));
+        if (options.listDevices) return listDevices();
+        if (!options.scene.empty()) {
+            if (options.stereo) throw CLI::ValidationError("--stereo", "scenes render one view for now");
+            apps::SceneRunOptions run{options.device, options.scene, options.input, options.frames, options.framesInFlight,
+                                      options.paceFps, options.out, options.stats, options.dumpGraph};
+            return apps::runScene(run);
+        }
+        return run(options, parseSize(options.size, options.stereo));
     });
 }

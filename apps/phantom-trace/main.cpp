@@ -3,6 +3,7 @@
 //   calibrate  a camera from chessboard photos, into OpenCV's YAML/XML format
 //   phantom    a phantom mesh traced as a polygon on the marker's plane
 #include "apps/common/cli.h"
+#include "apps/phantom-trace/polygon_window.h"
 #include "engine/track/calibration.h"
 #include "engine/track/phantom_trace.h"
 #include "engine/track/tag_pose.h"
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
 
     std::string image, out, polygon, board = "9x6";
     double tagSize = 0, square = 0.025, subdivide = 0;
+    bool interactive = false;
     CameraOptions camera;
     track::DetectorSettings detector;
     std::vector<std::string> images;
@@ -100,7 +102,9 @@ int main(int argc, char** argv) {
     CLI::App* trace = app.add_subcommand("phantom", "back-project a traced polygon onto the marker plane and write a mesh");
     trace->add_option("--image", image, "the photo with the marker")->required();
     trace->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(CLI::PositiveNumber);
-    trace->add_option("--polygon", polygon, "pixels \"x1,y1 x2,y2 ...\" around the real surface")->required();
+    auto* polygonOption = trace->add_option("--polygon", polygon, "pixels \"x1,y1 x2,y2 ...\" around the real surface");
+    trace->add_flag("--interactive", interactive, "click the polygon in a window instead (needs a display)")
+        ->excludes(polygonOption);
     trace->add_option("--subdivide", subdivide, "split triangles until no edge is longer (metres; 0: off)")->check(CLI::NonNegativeNumber);
     trace->add_option("--out", out, "the mesh (.obj)")->required();
     addCameraOptions(*trace, camera);
@@ -149,22 +153,25 @@ int main(int argc, char** argv) {
         }
         // phantom: the first tag defines the plane.
         const track::TagPose pose = track::estimateTagPose(found.front(), calibration, poseOptions);
-        cv::Matx34d rt;
-        for (int r = 0; r < 3; ++r) {
-            for (int c = 0; c < 3; ++c) rt(r, c) = pose.chosen.rotation(r, c);
-            rt(r, 3) = pose.chosen.translation[r];
-        }
-        const cv::Matx34d m = calibration.cameraMatrix * rt;
-        std::vector<cv::Point2d> clicked, undistorted, onPlane;
-        const std::regex point(R"((-?[\d.]+),(-?[\d.]+))");
-        for (auto it = std::sregex_iterator(polygon.begin(), polygon.end(), point); it != std::sregex_iterator(); ++it) {
-            clicked.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+        std::vector<cv::Point2d> clicked;
+        if (interactive) {
+            const std::optional<std::vector<cv::Point2d>> traced =
+                apps::tracePolygonInWindow(cv::imread(image, cv::IMREAD_COLOR), "phantom-trace: " + image, found.front().corners);
+            if (!traced) {
+                std::fprintf(stderr, "phantom-trace: tracing cancelled; nothing written\n");
+                return apps::kExitRuntimeFailure;
+            }
+            clicked = *traced;
+        } else {
+            if (polygon.empty()) throw CLI::ValidationError("--polygon", "give --polygon \"x1,y1 ...\" or --interactive");
+            const std::regex point(R"((-?[\d.]+),(-?[\d.]+))");
+            for (auto it = std::sregex_iterator(polygon.begin(), polygon.end(), point); it != std::sregex_iterator(); ++it) {
+                clicked.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+            }
         }
         if (clicked.size() < 3) throw CLI::ValidationError("--polygon", "needs at least three \"x,y\" points");
-        cv::undistortPoints(clicked, undistorted, cv::Mat(calibration.cameraMatrix), cv::Mat(calibration.distortion, true),
-                            cv::noArray(), cv::Mat(calibration.cameraMatrix));
-        for (const cv::Point2d& p : undistorted) onPlane.push_back(track::backProject(m, p));
-        const scene::Mesh mesh = track::planarMesh(onPlane, subdivide);
+        const scene::Mesh mesh =
+            track::planarMesh(track::backProjectPixels(clicked, calibration, pose.chosen), subdivide);
         track::writeObj(out, mesh);
         std::printf("wrote %s: %zu vertices, %zu triangles in the frame of tag %d%s\n", out.c_str(), mesh.positions.size(),
                     mesh.triangleCount(), found.front().id, pose.ambiguous ? " (pose ambiguous: check the view)" : "");

@@ -2,6 +2,8 @@
 
 #include "engine/io/atomic_file.h"
 
+#include <opencv2/calib3d.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -157,6 +159,21 @@ void writeObj(const std::string& path, const scene::Mesh& mesh) {
         out << "\n";
     }
     io::writeFileAtomically(path, out.str());
+}
+
+std::vector<cv::Point2d> backProjectPixels(const std::vector<cv::Point2d>& pixels, const Calibration& calibration,
+                                           const Pose& cameraFromTag) {
+    cv::Matx34d rt;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) rt(r, c) = cameraFromTag.rotation(r, c);
+        rt(r, 3) = cameraFromTag.translation[r];
+    }
+    const cv::Matx34d m = calibration.cameraMatrix * rt;
+    std::vector<cv::Point2d> undistorted, onPlane;
+    cv::undistortPoints(pixels, undistorted, cv::Mat(calibration.cameraMatrix), cv::Mat(calibration.distortion, true),
+                        cv::noArray(), cv::Mat(calibration.cameraMatrix));
+    for (const cv::Point2d& p : undistorted) onPlane.push_back(backProject(m, p));
+    return onPlane;
 }
 
 }  // namespace phantom::track

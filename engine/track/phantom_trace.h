@@ -4,6 +4,8 @@
 #pragma once
 
 #include "engine/scene/mesh.h"
+#include "engine/track/calibration.h"
+#include "engine/track/tag_pose.h"
 
 #include <opencv2/core.hpp>
 
@@ -23,6 +25,12 @@ public:
 //   paper's 4x4 are row 3 here). Throws TraceError when the view ray is parallel to the plane,
 //   within half a degree of it, or meets it behind the camera.
 cv::Point2d backProject(const cv::Matx34d& m, const cv::Point2d& pixel);
+
+// Pixels traced in a photo (distorted, as the camera saw them) onto the plane of the marker whose
+// camera-from-tag pose was estimated in that photo: undistorted, then back-projected. Metres in
+// the marker frame.
+std::vector<cv::Point2d> backProjectPixels(const std::vector<cv::Point2d>& pixels, const Calibration& calibration,
+                                           const Pose& cameraFromTag);
 
 // Ear clipping of a simple polygon (either winding). Throws TraceError for fewer than three
 // distinct points, zero area, or edges that cross.

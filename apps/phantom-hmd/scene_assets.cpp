@@ -1,0 +1,217 @@
+#include "apps/phantom-hmd/scene_assets.h"
+
+#include "engine/sh/lighting_order.h"
+#include "engine/sh/probe_io.h"
+#include "engine/sh/rotation.h"
+#include "engine/track/demo_camera.h"
+#include "engine/track/phantom_trace.h"
+#include "engine/track/tag_pose.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace phantom::apps {
+
+namespace {
+
+using scene::SceneError;
+
+// Runs `load`, turning its failure into an error that names the scene field.
+template <typename F>
+auto atField(const scene::SceneDesc& scene, const std::string& field, F&& load) {
+    try {
+        return load();
+    } catch (const SceneError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw SceneError(scene.file, field, e.what());
+    }
+}
+
+// The rotation part of a rigid transform with uniform scale.
+glm::dmat3 rotationOf(const glm::dmat4& m) {
+    glm::dmat3 r(m);
+    for (int c = 0; c < 3; ++c) r[c] = glm::normalize(r[c]);
+    return r;
+}
+
+track::Pose poseFromMatrix(const glm::dmat4& m) {
+    track::Pose pose;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) pose.rotation(r, c) = m[c][r];
+        pose.translation[r] = m[3][r];
+    }
+    return pose;
+}
+
+track::Calibration calibrationFor(const scene::SceneDesc& scene, cv::Size frameSize) {
+    const scene::CameraDesc& camera = scene.camera;
+    if (camera.source == scene::CameraDesc::Source::Demo) return track::demoCalibration(frameSize);
+    return atField(scene, camera.source == scene::CameraDesc::Source::File ? "camera.calibration" : "camera.intrinsics", [&] {
+        track::checkFrameSize(camera.calibration, "input '" + scene.input + "'", frameSize.width, frameSize.height);
+        return camera.calibration;
+    });
+}
+
+std::vector<track::MappedTag> markerMapFor(const scene::SceneDesc& scene) {
+    if (scene.markers.empty()) throw SceneError(scene.file, "markers.tags", "tracking needs at least one marker");
+    std::vector<track::MappedTag> tags;
+    for (const scene::MarkerDesc& m : scene.markers) tags.push_back({m.id, m.size, poseFromMatrix(m.pose.parentFromLocal())});
+    atField(scene, "markers.tags", [&] { return track::MarkerMap(tags); });
+    return tags;
+}
+
+scene::Mesh tracedMesh(const scene::SceneDesc& scene, const scene::PhantomDesc& phantom, const std::string& field,
+                       const track::Calibration& calibration) {
+    const scene::TracedPolygon& traced = *phantom.traced;
+    std::vector<cv::Point2d> points;
+    for (const glm::dvec2& p : traced.points) points.emplace_back(p.x, p.y);
+    if (!traced.image.empty()) {
+        const cv::Mat gray = cv::imread(traced.image.string(), cv::IMREAD_GRAYSCALE);
+        if (gray.empty()) throw SceneError(scene.file, field + ".image", "cannot read image '" + traced.image.string() + "'");
+        track::checkFrameSize(calibration, traced.image.string(), gray.cols, gray.rows);
+        const int id = *phantom.pose.marker;
+        const std::vector<track::TagDetection> found = track::TagDetector(scene.tracking.detector).detect(gray);
+        const auto tag = std::find_if(found.begin(), found.end(), [&](const track::TagDetection& d) { return d.id == id; });
+        if (tag == found.end()) {
+            throw SceneError(scene.file, field + ".image",
+                             "marker " + std::to_string(id) + " is not in view in '" + traced.image.string() + "'");
+        }
+        const track::TagPose pose = track::estimateTagPose(*tag, calibration, {scene.marker(id)->size, 1.0});
+        points = track::backProjectPixels(points, calibration, pose.chosen);
+    }
+    return track::planarMesh(points, traced.subdivide);
+}
+
+int chooseBands(const scene::SceneDesc& scene, SceneAssets& assets) {
+    if (scene.lighting.bands) {
+        if (*scene.lighting.bands > assets.bakedBands) {
+            throw SceneError(scene.file, "lighting.bands",
+                             std::to_string(*scene.lighting.bands) + " bands asked for, the bakes hold " +
+                                 std::to_string(assets.bakedBands));
+        }
+        assets.orderChoice = "set by lighting.bands";
+        return *scene.lighting.bands;
+    }
+    if (!scene.lighting.errorTarget) {
+        assets.orderChoice = "the baked order";
+        return assets.bakedBands;
+    }
+    // The lowest order within the target for every object under this probe.
+    int bands = 1;
+    double worst = 0;
+    for (const SceneObject& object : assets.objects) {
+        const uint32_t stride = object.bake.header.floatsPerVertex;
+        const std::vector<sh::OrderError> errors =
+            sh::errorByOrder(object.bake.payload, stride, assets.bakedBands, object.lighting, object.albedo);
+        const int needed = sh::lowestOrderMeeting(errors, *scene.lighting.errorTarget);
+        bands = std::max(bands, needed);
+        worst = std::max(worst, errors[static_cast<size_t>(needed - 1)].maxError);
+    }
+    std::ostringstream why;
+    why << "the lowest within lighting.error_target " << *scene.lighting.errorTarget << " (largest error at that order "
+        << worst << " of the brightest radiance)";
+    assets.orderChoice = why.str();
+    return assets.objects.empty() ? assets.bakedBands : bands;
+}
+
+}  // namespace
+
+std::vector<glm::vec4> lightingForGpu(const sh::ShRgb& lighting) {
+    std::vector<glm::vec4> out;
+    for (const glm::dvec3& c : lighting.coefficients) out.emplace_back(glm::vec3(c), 0.0f);
+    return out;
+}
+
+SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
+    SceneAssets assets;
+    assets.calibration = calibrationFor(scene, frameSize);
+    assets.markers = markerMapFor(scene);
+    assets.undistort = scene.camera.undistort;
+    assets.nearPlane = scene.camera.nearPlane;
+    assets.tracker.detector = scene.tracking.detector;
+    assets.tracker.holdFrames = scene.tracking.holdFrames;
+    assets.tracker.smoothing = {scene.tracking.smoothing, scene.tracking.minCutoff, scene.tracking.beta,
+                                scene.tracking.derivativeCutoff};
+    try {
+        track::TagDetector check(assets.tracker.detector);
+    } catch (const std::exception& e) {
+        throw SceneError(scene.file, "tracking.family", e.what());
+    }
+
+    for (size_t i = 0; i < scene.phantoms.size(); ++i) {
+        const scene::PhantomDesc& p = scene.phantoms[i];
+        const std::string field = "phantoms[" + std::to_string(i) + "]";
+        ScenePhantom phantom;
+        phantom.name = p.name;
+        phantom.mesh = p.traced ? atField(scene, field + ".traced", [&] { return tracedMesh(scene, p, field + ".traced", assets.calibration); })
+                                : atField(scene, field + ".mesh", [&] { return scene::loadMesh(p.mesh); });
+        phantom.worldFromModel = scene.worldFromLocal(p.pose);
+        assets.phantoms.push_back(std::move(phantom));
+    }
+
+    std::optional<sh::ShRgb> probeLighting;
+    glm::dmat3 worldFromProbe(1.0);
+    int bakedBands = static_cast<int>(sh::kMaxBands);
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const scene::ObjectDesc& o = scene.objects[i];
+        const std::string field = "objects[" + std::to_string(i) + "]";
+        SceneObject object;
+        object.name = o.name;
+        object.mesh = atField(scene, field + ".mesh", [&] { return scene::loadMesh(o.mesh); });
+        object.bake = atField(scene, field + ".bake", [&] {
+            bake::BakeFile file = bake::readBakeFile(o.bake);
+            if (file.header.kind != 0) throw bake::BakeFileError("'" + o.bake.string() + "' is a receiver bake, not an object's");
+            bake::checkMatchesMesh(file, o.bake.string(), object.mesh.positions.size(), scene::geometryHash(object.mesh),
+                                   o.mesh.string());
+            return file;
+        });
+        bakedBands = std::min(bakedBands, static_cast<int>(object.bake.header.order));
+        object.worldFromModel = scene.worldFromLocal(o.pose);
+        object.albedo = o.albedo;
+        assets.objects.push_back(std::move(object));
+    }
+    for (size_t i = 0; i < scene.receivers.size(); ++i) {
+        const scene::ReceiverDesc& r = scene.receivers[i];
+        const std::string field = "receivers[" + std::to_string(i) + "]";
+        SceneReceiver receiver;
+        const auto phantom = std::find_if(assets.phantoms.begin(), assets.phantoms.end(),
+                                          [&](const ScenePhantom& p) { return p.name == r.phantom; });
+        receiver.phantom = static_cast<size_t>(phantom - assets.phantoms.begin());
+        receiver.bake = atField(scene, field + ".bake", [&] {
+            bake::BakeFile file = bake::readBakeFile(r.bake);
+            if (file.header.kind != 1) throw bake::BakeFileError("'" + r.bake.string() + "' is an object bake, not a receiver's");
+            bake::checkMatchesMesh(file, r.bake.string(), phantom->mesh.positions.size(), scene::geometryHash(phantom->mesh),
+                                   "phantom '" + r.phantom + "'");
+            return file;
+        });
+        bakedBands = std::min(bakedBands, static_cast<int>(receiver.bake.header.order));
+        assets.receivers.push_back(std::move(receiver));
+    }
+    if (scene.probe) {
+        const sh::Probe probe = atField(scene, "probe.file", [&] {
+            sh::ProbeLoadOptions options;
+            options.clampNonFinite = scene.probe->clampNonFinite;
+            return sh::loadProbe(scene.probe->file, options);
+        });
+        probeLighting = sh::project(probe, bakedBands);
+        for (glm::dvec3& c : probeLighting->coefficients) c *= scene.probe->intensity;
+        worldFromProbe = rotationOf(scene.probe->pose.parentFromLocal());
+    }
+    assets.bakedBands = probeLighting ? bakedBands : 0;
+    // L_model(d) = L_probe(P^T R d) for world-from-model R and world-from-probe P: rotate by R^T P.
+    for (SceneObject& object : assets.objects) {
+        object.lighting = sh::rotate(*probeLighting, glm::transpose(rotationOf(object.worldFromModel)) * worldFromProbe);
+    }
+    for (SceneReceiver& receiver : assets.receivers) {
+        const glm::dmat3 r = rotationOf(assets.phantoms[receiver.phantom].worldFromModel);
+        receiver.lighting = sh::rotate(*probeLighting, glm::transpose(r) * worldFromProbe);
+    }
+    assets.bands = probeLighting ? chooseBands(scene, assets) : 0;
+    return assets;
+}
+
+}  // namespace phantom::apps

@@ -1,0 +1,99 @@
+// A scene's frame through the graph: the camera frame uploaded (transfer lane), linearised or
+// undistorted (async compute), drawn as the real world behind; the receivers' phantom shadows
+// multiplied into it; the phantoms into depth; the virtual objects, SH-lit per vertex and
+// depth-tested against the phantoms; the linear frame encoded into the sRGB output and read back.
+// The camera pose of the frame is set before it is submitted: the graph never changes with it.
+#pragma once
+
+#include "apps/phantom-hmd/scene_assets.h"
+#include "engine/graph/execute.h"
+#include "engine/vk/resources.h"
+#include "passes/camera_linearize.h"
+#include "passes/camera_staging_ring.h"
+#include "passes/camera_undistort.h"
+#include "passes/fullscreen_image.h"
+#include "passes/phantom_depth.h"
+#include "passes/receiver_shadow.h"
+#include "passes/sh_vertex_lighting.h"
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace phantom::apps {
+
+class SceneFrame {
+public:
+    SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t framesInFlight);
+
+    graph::GraphDecl buildGraph();
+    // Writes the camera frame (8-bit BGR) into this slot's staging buffer, takes this frame's
+    // camera pose (no value: tracking lost, virtual content hidden) and binds the slot's imports.
+    void prepare(graph::Executor& executor, uint32_t slot, const cv::Mat& bgr,
+                 const std::optional<glm::dmat4>& viewFromWorld);
+    const uint8_t* readback(uint32_t slot) const;  // sRGB RGBA8, valid once the slot's frame completed
+    uint32_t width() const { return width_; }
+    uint32_t height() const { return height_; }
+
+private:
+    struct GpuMesh {
+        vk::Buffer positions;
+        vk::Buffer indices;
+        uint32_t vertexCount = 0;
+        uint32_t indexCount = 0;
+        glm::mat4 worldFromModel{1.0f};
+    };
+    struct GpuObject {
+        GpuMesh mesh;
+        vk::Buffer transfer;
+        vk::Buffer lighting;
+        uint32_t stride = 0;
+        uint32_t bakedBands = 0;
+        glm::vec3 albedo{0.8f};
+    };
+    struct GpuReceiver {
+        size_t phantom = 0;
+        vk::Buffer bake;
+        vk::Buffer lighting;
+        uint32_t bakedBands = 0;
+    };
+    struct Slot {
+        vk::Image output;
+        vk::Buffer readback;
+    };
+    // Each resource the graph imports, with the buffer bound to it every frame.
+    struct StaticImport {
+        uint32_t id = 0;
+        VkBuffer buffer = VK_NULL_HANDLE;
+    };
+
+    GpuMesh upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel, const std::string& name) const;
+    passes::LiveTransform transformOf(const glm::mat4& worldFromModel) const;
+    graph::ResourceRef importStatic(graph::GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
+                                    VkBufferUsageFlags usage);
+
+    vk::Context& context_;
+    uint32_t width_;
+    uint32_t height_;
+    int bands_;
+    glm::mat4 projection_;
+    std::optional<glm::mat4> viewFromWorld_;
+    passes::CameraStagingRing ring_;
+    passes::CameraLinearizePass linearize_;
+    std::unique_ptr<passes::CameraUndistortPass> undistort_;
+    passes::FullscreenImagePass background_;
+    passes::FullscreenImagePass encode_;
+    passes::PhantomDepthPass phantomDepth_;
+    passes::ReceiverShadowPass receiverShadow_;
+    passes::ShVertexLightingPass shLighting_;
+    std::vector<GpuMesh> phantoms_;
+    std::vector<GpuObject> objects_;
+    std::vector<GpuReceiver> receivers_;
+    std::vector<Slot> slots_;
+    std::vector<StaticImport> staticImports_;
+    uint32_t outputId_ = 0, readbackId_ = 0;
+};
+
+}  // namespace phantom::apps

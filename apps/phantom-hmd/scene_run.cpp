@@ -1,0 +1,137 @@
+#include "apps/phantom-hmd/scene_run.h"
+
+#include "apps/common/png.h"
+#include "apps/phantom-hmd/run_stats.h"
+#include "apps/phantom-hmd/scene_frame.h"
+#include "engine/graph/dump.h"
+#include "engine/io/atomic_file.h"
+#include "engine/scene/mesh_topology.h"
+#include "engine/track/camera_projection.h"
+#include "engine/track/capture_thread.h"
+
+#include <cstdio>
+#include <map>
+
+namespace phantom::apps {
+
+namespace {
+
+void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std::string& input) {
+    std::printf("scene %s: input %s, %dx%d, fx %.2f fy %.2f%s\n", scene.file.c_str(), input.c_str(),
+                assets.calibration.width, assets.calibration.height, assets.calibration.fx(), assets.calibration.fy(),
+                assets.undistort ? ", undistorted on the GPU" : "");
+    std::printf("  markers:");
+    for (const track::MappedTag& tag : assets.markers) std::printf(" %d (%.3f m)", tag.id, tag.size);
+    std::printf("\n");
+    for (const ScenePhantom& p : assets.phantoms) {
+        const scene::Topology topology = scene::buildTopology(p.mesh);
+        std::printf("  phantom %s: %zu vertices, %zu triangles, %zu open and %zu non-manifold edges\n", p.name.c_str(),
+                    p.mesh.positions.size(), p.mesh.triangleCount(), topology.boundaryEdges, topology.nonManifoldEdges);
+    }
+    for (const SceneObject& o : assets.objects) {
+        std::printf("  object %s: %zu vertices, transfer baked at %u bands\n", o.name.c_str(), o.mesh.positions.size(),
+                    o.bake.header.order);
+    }
+    for (const SceneReceiver& r : assets.receivers) {
+        std::printf("  receiver %s: ratios baked at %u bands\n", assets.phantoms[r.phantom].name.c_str(), r.bake.header.order);
+    }
+    if (assets.bands > 0) std::printf("  SH lighting at %d bands: %s\n", assets.bands, assets.orderChoice.c_str());
+}
+
+}  // namespace
+
+int runScene(const SceneRunOptions& options) {
+    const scene::SceneDesc scene = scene::readScene(options.scene);
+    const std::string input = options.input.empty() ? scene.input : options.input;
+    std::unique_ptr<track::CaptureSource> source = track::openCapture(input);
+    const SceneAssets assets = loadSceneAssets(scene, source->frameSize());
+    report(scene, assets, input);
+
+    vk::ContextOptions contextOptions;
+    contextOptions.validate = options.device.validate || vk::validationRequestedByEnvironment();
+    contextOptions.device = options.device.device;
+    contextOptions.applicationName = "phantom-hmd";
+    vk::Context context(contextOptions);
+    std::printf("device: %s%s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "");
+
+    SceneFrame frame(context, assets, options.framesInFlight);
+    graph::Executor executor(context, options.framesInFlight);
+    executor.setGraph(frame.buildGraph());
+    if (!options.dumpGraph.empty()) {
+        const std::filesystem::path path = options.dumpGraph;
+        const bool dot = path.extension() == ".dot" || path.extension() == ".gv";
+        io::writeFileAtomically(path, dot ? graph::dumpDot(executor.graph(), executor.compiled())
+                                          : graph::dumpText(executor.graph(), executor.compiled()));
+    }
+
+    track::Tracker tracker(assets.tracker, track::MarkerMap(assets.markers), assets.calibration);
+    track::CaptureThread capture(std::move(source), {options.paceFps});
+    RunStats stats;
+    std::map<uint64_t, std::chrono::steady_clock::time_point> captured;
+    std::map<track::TrackingStatus, uint64_t> statusCounts;
+    auto collect = [&] {
+        for (const graph::FrameTiming& timing : executor.takeTimings()) {
+            stats.addFrame(timing, captured.at(timing.frameIndex));
+            captured.erase(timing.frameIndex);
+        }
+    };
+    uint32_t rendered = 0, lastSlot = 0;
+    std::optional<std::chrono::steady_clock::time_point> firstCapture;
+    while (rendered < options.frames) {
+        std::optional<track::CapturedFrame> camera = capture.waitLatest(std::chrono::milliseconds(5000));
+        if (!camera) {
+            if (!capture.ended()) throw std::runtime_error("input '" + input + "': no frame for 5 s");
+            if (rendered == 0) throw std::runtime_error("input '" + input + "' ended before its first frame");
+            std::printf("input %s ended after %u frames\n", input.c_str(), rendered);
+            break;
+        }
+        if (!firstCapture) firstCapture = camera->captureTime;
+        const double seconds = std::chrono::duration<double>(camera->captureTime - *firstCapture).count();
+        const track::TrackResult tracked = tracker.track(camera->image, seconds);
+        ++statusCounts[tracked.status];
+        std::optional<glm::dmat4> view;
+        if (tracked.cameraFromWorld) view = track::viewFromPose(tracked.cameraFromWorld->rotation, tracked.cameraFromWorld->translation);
+
+        lastSlot = executor.beginFrame();
+        collect();
+        captured[executor.frameIndex()] = camera->captureTime;
+        frame.prepare(executor, lastSlot, camera->image, view);
+        executor.submitFrame();
+        ++rendered;
+    }
+    executor.finish();
+    collect();
+
+    const uint64_t tracked = statusCounts[track::TrackingStatus::Tracked];
+    std::printf("frames %u: tracked %lu, held %lu, lost %lu; dropped by the capture thread %lu\n", rendered,
+                static_cast<unsigned long>(tracked), static_cast<unsigned long>(statusCounts[track::TrackingStatus::Held]),
+                static_cast<unsigned long>(statusCounts[track::TrackingStatus::Lost]),
+                static_cast<unsigned long>(capture.dropped()));
+    if (context.validationMessageCount() > 0) {
+        std::fprintf(stderr, "phantom-hmd: %zu validation message(s); failing the run\n", context.validationMessageCount());
+        return kExitRuntimeFailure;
+    }
+    if (rendered > 0 && tracked == 0) {
+        std::fprintf(stderr, "phantom-hmd: input '%s': no marker of the scene (ids", input.c_str());
+        for (const track::MappedTag& tag : assets.markers) std::fprintf(stderr, " %d", tag.id);
+        std::fprintf(stderr, ") was in view in %u frames; virtual content stayed hidden\n", rendered);
+        return kExitRuntimeFailure;
+    }
+    if (rendered > 0) {
+        std::filesystem::create_directories(options.out);
+        const std::filesystem::path png = std::filesystem::path(options.out) / "frame.png";
+        writePng(png, frame.width(), frame.height(), frame.readback(lastSlot));
+        std::printf("wrote %s\n", png.c_str());
+    }
+    if (!options.stats.empty()) {
+        nlohmann::json json = stats.toJson(context.deviceName(), frame.width(), frame.height(), 1, executor);
+        json["tracking"] = {{"tracked", tracked},
+                            {"held", statusCounts[track::TrackingStatus::Held]},
+                            {"lost", statusCounts[track::TrackingStatus::Lost]},
+                            {"dropped", capture.dropped()}};
+        io::writeFileAtomically(options.stats, json.dump(2) + "\n");
+    }
+    return 0;
+}
+
+}  // namespace phantom::apps

@@ -1,0 +1,398 @@
+#include "engine/scene/scene_file.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace phantom::scene {
+
+using nlohmann::json;
+
+SceneError::SceneError(const std::filesystem::path& file, const std::string& field, const std::string& problem)
+    : std::runtime_error(file.string() + ": " + (field.empty() ? "" : field + ": ") + problem), field_(field) {}
+
+glm::dmat4 Placement::parentFromLocal() const {
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), position);
+    if (rotationDegrees != 0.0) m = glm::rotate(m, glm::radians(rotationDegrees), glm::normalize(rotationAxis));
+    return glm::scale(m, glm::dvec3(scale));
+}
+
+const MarkerDesc* SceneDesc::marker(int id) const {
+    for (const MarkerDesc& m : markers) {
+        if (m.id == id) return &m;
+    }
+    return nullptr;
+}
+
+const PhantomDesc* SceneDesc::phantom(const std::string& name) const {
+    for (const PhantomDesc& p : phantoms) {
+        if (p.name == name) return &p;
+    }
+    return nullptr;
+}
+
+glm::dmat4 SceneDesc::worldFromLocal(const Placement& placement) const {
+    const glm::dmat4 local = placement.parentFromLocal();
+    if (!placement.marker) return local;
+    return marker(*placement.marker)->pose.parentFromLocal() * local;
+}
+
+namespace {
+
+const char* typeName(const json& value) {
+    switch (value.type()) {
+        case json::value_t::null: return "null";
+        case json::value_t::boolean: return "a boolean";
+        case json::value_t::string: return "a string";
+        case json::value_t::array: return "an array";
+        case json::value_t::object: return "an object";
+        case json::value_t::number_integer:
+        case json::value_t::number_unsigned: return "an integer";
+        case json::value_t::number_float: return "a number";
+        default: return "an unsupported value";
+    }
+}
+
+// One JSON object being read: every key it reads is remembered, so that `finish` can reject the
+// ones nobody asked for (typos would otherwise silently fall back to defaults).
+class Fields {
+public:
+    Fields(const std::filesystem::path& file, const json& value, std::string path)
+        : file_(file), value_(value), path_(std::move(path)) {
+        if (!value.is_object()) fail("", std::string("expected an object, found ") + typeName(value));
+    }
+
+    [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+        throw SceneError(file_, join(key), problem);
+    }
+    std::string join(const std::string& key) const {
+        if (key.empty()) return path_;
+        return path_.empty() ? key : path_ + "." + key;
+    }
+    bool has(const std::string& key) {
+        seen_.insert(key);
+        return value_.contains(key);
+    }
+    const json& at(const std::string& key) {
+        if (!has(key)) fail(key, "required field is missing");
+        return value_.at(key);
+    }
+    const std::filesystem::path& file() const { return file_; }
+
+    double number(const std::string& key, std::optional<double> fallback = std::nullopt) {
+        if (!has(key)) {
+            if (fallback) return *fallback;
+            fail(key, "required field is missing");
+        }
+        const json& v = value_.at(key);
+        if (!v.is_number()) fail(key, std::string("expected a number, found ") + typeName(v));
+        const double d = v.get<double>();
+        if (!std::isfinite(d)) fail(key, "must be finite");
+        return d;
+    }
+    double positive(const std::string& key, std::optional<double> fallback = std::nullopt) {
+        const double d = number(key, fallback);
+        if (!(d > 0)) fail(key, "must be greater than 0, is " + std::to_string(d));
+        return d;
+    }
+    int integer(const std::string& key, int low, int high, std::optional<int> fallback = std::nullopt) {
+        if (!has(key)) {
+            if (fallback) return *fallback;
+            fail(key, "required field is missing");
+        }
+        const json& v = value_.at(key);
+        if (!v.is_number_integer()) fail(key, std::string("expected an integer, found ") + typeName(v));
+        const auto i = v.get<int64_t>();
+        if (i < low || i > high) {
+            fail(key, "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], is " + std::to_string(i));
+        }
+        return static_cast<int>(i);
+    }
+    bool boolean(const std::string& key, bool fallback) {
+        if (!has(key)) return fallback;
+        const json& v = value_.at(key);
+        if (!v.is_boolean()) fail(key, std::string("expected true or false, found ") + typeName(v));
+        return v.get<bool>();
+    }
+    std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt) {
+        if (!has(key)) {
+            if (fallback) return *fallback;
+            fail(key, "required field is missing");
+        }
+        const json& v = value_.at(key);
+        if (!v.is_string()) fail(key, std::string("expected a string, found ") + typeName(v));
+        if (v.get<std::string>().empty()) fail(key, "must not be empty");
+        return v.get<std::string>();
+    }
+    // A file that must exist; relative to the scene file's directory.
+    std::filesystem::path existingFile(const std::string& key) {
+        const std::filesystem::path path = resolve(string(key));
+        std::error_code error;
+        if (!std::filesystem::is_regular_file(path, error)) fail(key, "file '" + path.string() + "' does not exist");
+        return path;
+    }
+    std::filesystem::path resolve(const std::filesystem::path& path) const {
+        return path.is_absolute() ? path : file_.parent_path() / path;
+    }
+    std::vector<double> numbers(const std::string& key, size_t count) {
+        const json& v = at(key);
+        if (!v.is_array() || (count != 0 && v.size() != count)) {
+            fail(key, count ? "expected an array of " + std::to_string(count) + " numbers" : "expected an array of numbers");
+        }
+        std::vector<double> out;
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
+                fail(key + "[" + std::to_string(i) + "]", std::string("expected a finite number, found ") + typeName(v[i]));
+            }
+            out.push_back(v[i].get<double>());
+        }
+        return out;
+    }
+    glm::dvec3 vec3(const std::string& key, glm::dvec3 fallback) {
+        if (!has(key)) return fallback;
+        const std::vector<double> v = numbers(key, 3);
+        return {v[0], v[1], v[2]};
+    }
+    void eachObject(const std::string& key, const std::function<void(Fields&)>& read) {
+        if (!has(key)) return;
+        const json& v = value_.at(key);
+        if (!v.is_array()) fail(key, std::string("expected an array, found ") + typeName(v));
+        for (size_t i = 0; i < v.size(); ++i) {
+            Fields element(file_, v[i], join(key) + "[" + std::to_string(i) + "]");
+            read(element);
+            element.finish();
+        }
+    }
+    void object(const std::string& key, const std::function<void(Fields&)>& read) {
+        if (!has(key)) return;
+        Fields child(file_, value_.at(key), join(key));
+        read(child);
+        child.finish();
+    }
+    void finish() const {
+        for (const auto& [key, unused] : value_.items()) {
+            if (!seen_.count(key)) {
+                std::string known;
+                for (const std::string& k : seen_) known += (known.empty() ? "" : ", ") + k;
+                fail(key, "unknown field (known here: " + known + ")");
+            }
+        }
+    }
+
+private:
+    const std::filesystem::path& file_;
+    const json& value_;
+    std::string path_;
+    std::set<std::string> seen_;
+};
+
+Placement readPlacement(Fields& f, bool allowMarker) {
+    Placement p;
+    if (f.has("marker")) {
+        if (!allowMarker) f.fail("marker", "a marker's pose is relative to the world, not to another marker");
+        p.marker = f.integer("marker", 0, 1 << 20);
+    }
+    p.position = f.vec3("position", p.position);
+    f.object("rotation", [&](Fields& r) {
+        p.rotationAxis = r.vec3("axis", p.rotationAxis);
+        if (glm::length(p.rotationAxis) < 1e-9) r.fail("axis", "must not be the zero vector");
+        p.rotationDegrees = r.number("degrees");
+    });
+    p.scale = f.positive("scale", 1.0);
+    return p;
+}
+
+void readCamera(Fields& f, CameraDesc& camera) {
+    const bool hasFile = f.has("calibration");
+    const bool hasInline = f.has("intrinsics");
+    if (hasFile && hasInline) f.fail("intrinsics", "give either calibration or intrinsics, not both");
+    if (hasFile) {
+        if (f.string("calibration") == "demo") {
+            camera.source = CameraDesc::Source::Demo;
+        } else {
+            camera.source = CameraDesc::Source::File;
+            camera.calibrationFile = f.existingFile("calibration");
+            try {
+                camera.calibration = track::readCalibration(camera.calibrationFile);
+            } catch (const track::CalibrationError& e) {
+                f.fail("calibration", e.what());
+            }
+        }
+    }
+    f.object("intrinsics", [&](Fields& k) {
+        camera.source = CameraDesc::Source::Inline;
+        const double fx = k.positive("fx"), fy = k.positive("fy");
+        const double cx = k.number("cx"), cy = k.number("cy");
+        camera.calibration.cameraMatrix = cv::Matx33d(fx, 0, cx, 0, fy, cy, 0, 0, 1);
+        camera.calibration.width = k.integer("width", 1, 1 << 15);
+        camera.calibration.height = k.integer("height", 1, 1 << 15);
+        if (k.has("distortion")) {
+            camera.calibration.distortion = k.numbers("distortion", 0);
+            const size_t n = camera.calibration.distortion.size();
+            if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
+                k.fail("distortion", "OpenCV's models have 4, 5, 8, 12 or 14 coefficients, not " + std::to_string(n));
+            }
+        }
+    });
+    camera.undistort = f.boolean("undistort", camera.undistort);
+    camera.nearPlane = f.positive("near", camera.nearPlane);
+}
+
+void readTracking(Fields& f, TrackingDesc& tracking) {
+    track::DetectorSettings& d = tracking.detector;
+    d.family = f.string("family", d.family);
+    d.decimate = static_cast<float>(f.number("decimate", d.decimate));
+    if (d.decimate < 1.0f || d.decimate > 16.0f) f.fail("decimate", "must be in [1, 16]");
+    d.sigma = static_cast<float>(f.number("sigma", d.sigma));
+    if (d.sigma < 0) f.fail("sigma", "must not be negative");
+    d.refineEdges = f.boolean("refine_edges", d.refineEdges);
+    d.sharpening = f.number("sharpening", d.sharpening);
+    d.threads = f.integer("threads", 1, 64, d.threads);
+    tracking.holdFrames = f.integer("hold_frames", 0, 100000, tracking.holdFrames);
+    f.object("smoothing", [&](Fields& s) {
+        tracking.smoothing = s.boolean("enabled", true);
+        tracking.minCutoff = s.positive("min_cutoff", tracking.minCutoff);
+        tracking.beta = s.number("beta", tracking.beta);
+        if (tracking.beta < 0) s.fail("beta", "must not be negative");
+        tracking.derivativeCutoff = s.positive("derivative_cutoff", tracking.derivativeCutoff);
+    });
+}
+
+std::string uniqueName(Fields& f, std::set<std::string>& names) {
+    const std::string name = f.string("name");
+    if (!names.insert(name).second) f.fail("name", "'" + name + "' is used twice");
+    return name;
+}
+
+void checkMarkerReference(Fields& f, const SceneDesc& scene, const Placement& placement) {
+    if (placement.marker && !scene.marker(*placement.marker)) {
+        f.fail("marker", "no marker with id " + std::to_string(*placement.marker) + " in markers.tags");
+    }
+}
+
+PhantomDesc readPhantom(Fields& f, const SceneDesc& scene, std::set<std::string>& names) {
+    PhantomDesc p;
+    p.name = uniqueName(f, names);
+    const bool hasMesh = f.has("mesh"), hasTraced = f.has("traced");
+    if (hasMesh == hasTraced) f.fail("mesh", "give exactly one of mesh or traced");
+    if (hasMesh) p.mesh = f.existingFile("mesh");
+    p.pose = readPlacement(f, true);
+    checkMarkerReference(f, scene, p.pose);
+    f.object("traced", [&](Fields& t) {
+        TracedPolygon traced;
+        if (t.has("image")) {
+            traced.image = t.existingFile("image");
+            if (!p.pose.marker) t.fail("image", "a polygon traced in an image lies on a marker's plane: give the phantom a marker");
+        }
+        const json& points = t.at("points");
+        if (!points.is_array() || points.size() < 3) t.fail("points", "expected an array of at least 3 [x, y] points");
+        for (size_t i = 0; i < points.size(); ++i) {
+            const json& q = points[i];
+            if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number()) {
+                t.fail("points[" + std::to_string(i) + "]", "expected [x, y]");
+            }
+            traced.points.emplace_back(q[0].get<double>(), q[1].get<double>());
+        }
+        traced.subdivide = t.number("subdivide", 0.0);
+        if (traced.subdivide < 0) t.fail("subdivide", "must not be negative");
+        p.traced = std::move(traced);
+    });
+    return p;
+}
+
+SceneDesc parse(const json& root, const std::filesystem::path& file) {
+    SceneDesc scene;
+    scene.file = file;
+    Fields f(file, root, "");
+    const int version = f.integer("version", 1, 1 << 20);
+    if (version != kSceneFormatVersion) {
+        f.fail("version", "this build reads version " + std::to_string(kSceneFormatVersion) + ", the file is version " +
+                              std::to_string(version));
+    }
+    scene.input = f.string("input", scene.input);
+    f.object("camera", [&](Fields& c) { readCamera(c, scene.camera); });
+    f.object("tracking", [&](Fields& t) { readTracking(t, scene.tracking); });
+    f.object("markers", [&](Fields& m) {
+        scene.tracking.detector.family = m.string("family", scene.tracking.detector.family);
+        m.eachObject("tags", [&](Fields& t) {
+            MarkerDesc marker;
+            marker.id = t.integer("id", 0, 1 << 20);
+            if (scene.marker(marker.id)) t.fail("id", "marker " + std::to_string(marker.id) + " is listed twice");
+            marker.size = t.positive("size");
+            marker.pose = readPlacement(t, false);
+            if (marker.pose.scale != 1.0) t.fail("scale", "a marker's pose has no scale (its size is `size`)");
+            scene.markers.push_back(marker);
+        });
+    });
+    std::set<std::string> phantomNames, objectNames;
+    f.eachObject("phantoms", [&](Fields& p) { scene.phantoms.push_back(readPhantom(p, scene, phantomNames)); });
+    f.object("probe", [&](Fields& p) {
+        ProbeDesc probe;
+        probe.file = p.existingFile("file");
+        probe.pose = readPlacement(p, false);
+        probe.clampNonFinite = p.boolean("clamp_non_finite", false);
+        probe.intensity = p.positive("intensity", 1.0);
+        scene.probe = probe;
+    });
+    f.object("lighting", [&](Fields& l) {
+        if (l.has("bands")) scene.lighting.bands = l.integer("bands", 1, 8);
+        if (l.has("error_target")) {
+            scene.lighting.errorTarget = l.positive("error_target");
+            if (scene.lighting.bands) l.fail("error_target", "give either bands or error_target, not both");
+        }
+    });
+    f.eachObject("objects", [&](Fields& o) {
+        ObjectDesc object;
+        object.name = uniqueName(o, objectNames);
+        object.mesh = o.existingFile("mesh");
+        object.bake = o.existingFile("bake");
+        object.albedo = o.vec3("albedo", object.albedo);
+        for (int c = 0; c < 3; ++c) {
+            if (object.albedo[c] < 0 || object.albedo[c] > 1) o.fail("albedo", "each channel must be in [0, 1]");
+        }
+        object.pose = readPlacement(o, true);
+        checkMarkerReference(o, scene, object.pose);
+        scene.objects.push_back(object);
+    });
+    f.eachObject("receivers", [&](Fields& r) {
+        ReceiverDesc receiver;
+        receiver.phantom = r.string("phantom");
+        if (!scene.phantom(receiver.phantom)) r.fail("phantom", "no phantom named '" + receiver.phantom + "'");
+        receiver.bake = r.existingFile("bake");
+        scene.receivers.push_back(receiver);
+    });
+    f.finish();
+    if (!scene.objects.empty() && !scene.probe) throw SceneError(file, "probe", "virtual objects are lit by a probe: add one");
+    if (!scene.receivers.empty() && !scene.probe) throw SceneError(file, "probe", "receivers need a probe: add one");
+    return scene;
+}
+
+}  // namespace
+
+SceneDesc parseScene(const std::string& text, const std::filesystem::path& file) {
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (const json::parse_error& e) {
+        const size_t offset = std::min<size_t>(e.byte, text.size());
+        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
+        throw SceneError(file, "", "not valid JSON (line " + std::to_string(line) + "): " + e.what());
+    }
+    return parse(root, file);
+}
+
+SceneDesc readScene(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw SceneError(file, "", "cannot open the scene file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parseScene(text.str(), file);
+}
+
+}  // namespace phantom::scene

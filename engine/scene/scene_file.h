@@ -1,0 +1,133 @@
+// The scene file (JSON, reference in docs/scene-format.md): the camera and its calibration, the
+// input, the markers that define the world, the phantoms (real objects' stand-ins), the light
+// probe, the virtual objects with their bake files, and the receivers of their phantom shadows.
+//
+// Reading checks everything that can be checked without loading a mesh: every field's type and
+// range, unknown fields (a misspelt key is an error, not a silent default), references between
+// sections, and that every named file exists. Relative paths are relative to the scene file.
+// Errors name the file, the field (a JSON path such as `objects[1].bake`) and what is wrong.
+#pragma once
+
+#include "engine/track/calibration.h"
+#include "engine/track/tag_detector.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace phantom::scene {
+
+class SceneError : public std::runtime_error {
+public:
+    SceneError(const std::filesystem::path& file, const std::string& field, const std::string& problem);
+    const std::string& field() const { return field_; }
+
+private:
+    std::string field_;
+};
+
+constexpr int kSceneFormatVersion = 1;
+
+// A placement: relative to a marker (the marker's tag frame) or to the world.
+struct Placement {
+    std::optional<int> marker;
+    glm::dvec3 position{0.0};
+    glm::dvec3 rotationAxis{0.0, 0.0, 1.0};
+    double rotationDegrees = 0.0;
+    double scale = 1.0;
+
+    // parent-from-local: translate x rotate x uniform scale.
+    glm::dmat4 parentFromLocal() const;
+};
+
+struct CameraDesc {
+    enum class Source { File, Inline, Demo };
+    Source source = Source::Demo;
+    track::Calibration calibration;  // File and Inline; Demo's depends on the demo frame size
+    std::filesystem::path calibrationFile;
+    bool undistort = false;
+    double nearPlane = 0.05;  // metres
+};
+
+struct TrackingDesc {
+    track::DetectorSettings detector;
+    int holdFrames = 10;  // frames the last pose is held after the markers are lost
+    bool smoothing = false;
+    double minCutoff = 1.0;  // One-Euro filter, Hz
+    double beta = 0.05;
+    double derivativeCutoff = 1.0;
+};
+
+struct MarkerDesc {
+    int id = 0;
+    double size = 0.0;   // edge of the black square, metres
+    Placement pose;      // world-from-tag (never relative to a marker)
+};
+
+struct TracedPolygon {
+    std::filesystem::path image;     // empty: `points` are already in the marker plane, metres
+    std::vector<glm::dvec2> points;  // pixels in `image`, or marker-plane metres
+    double subdivide = 0.0;          // longest edge after subdivision, metres (0: none)
+};
+
+struct PhantomDesc {
+    std::string name;
+    std::filesystem::path mesh;          // or
+    std::optional<TracedPolygon> traced; // a polygon on its marker's plane
+    Placement pose;
+};
+
+struct ProbeDesc {
+    std::filesystem::path file;
+    Placement pose;  // world-from-probe rotation (position and scale unused)
+    bool clampNonFinite = false;
+    double intensity = 1.0;  // radiance scale (exposure of the probe against the camera)
+};
+
+struct LightingDesc {
+    std::optional<int> bands;           // force this order (at most the baked one)
+    std::optional<double> errorTarget;  // else the lowest order within this error (fraction of the brightest)
+};
+
+struct ObjectDesc {
+    std::string name;
+    std::filesystem::path mesh;
+    std::filesystem::path bake;  // phantom-bake MESH --out FILE
+    glm::dvec3 albedo{0.8};
+    Placement pose;
+};
+
+struct ReceiverDesc {
+    std::string phantom;         // a phantom's name
+    std::filesystem::path bake;  // phantom-bake OBJECT --receiver PHANTOM_MESH --out FILE
+};
+
+struct SceneDesc {
+    std::filesystem::path file;
+    std::string input = "demo";  // capture source; phantom-hmd --input overrides it
+    CameraDesc camera;
+    TrackingDesc tracking;
+    std::vector<MarkerDesc> markers;
+    std::vector<PhantomDesc> phantoms;
+    std::optional<ProbeDesc> probe;
+    LightingDesc lighting;
+    std::vector<ObjectDesc> objects;
+    std::vector<ReceiverDesc> receivers;
+
+    const MarkerDesc* marker(int id) const;
+    const PhantomDesc* phantom(const std::string& name) const;
+    // world-from-local of a placement, through its marker's world pose when it has one.
+    glm::dmat4 worldFromLocal(const Placement& placement) const;
+};
+
+// Throws SceneError.
+SceneDesc readScene(const std::filesystem::path& file);
+SceneDesc parseScene(const std::string& text, const std::filesystem::path& file);
+
+}  // namespace phantom::scene

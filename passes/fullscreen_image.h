@@ -1,0 +1,30 @@
+// One image drawn over a whole colour target by a fullscreen triangle. Two of the frame's steps
+// are this: the real world behind everything (the linear camera image into the linear frame) and
+// the output encode (the linear frame into the sRGB output, which the hardware encodes on store,
+// so no 8-bit step sits inside the lighting math).
+//   reads:  the source image (sampled in fragment, same size as the target)
+//   writes: the target (colour attachment; its earlier content is not read)
+//   records: one three-vertex draw
+#pragma once
+
+#include "engine/graph/builder.h"
+#include "engine/vk/pipelines.h"
+#include "engine/vk/resources.h"
+
+#include <string>
+
+namespace phantom::passes {
+
+class FullscreenImagePass {
+public:
+    FullscreenImagePass(const vk::Context& context, VkFormat targetFormat, uint32_t viewMask, const std::string& name);
+    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef source, graph::ResourceRef target);
+
+private:
+    std::string name_;
+    vk::Sampler sampler_;
+    vk::PipelineLayout layout_;
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace phantom::passes

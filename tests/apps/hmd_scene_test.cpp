@@ -1,0 +1,217 @@
+// phantom-hmd --scene as a user runs it, on lavapipe under validation: the demo scene (the bunny on a
+// traced table over the demo camera's marker) draws virtual content only where the true camera pose
+// projects it and leaves the real world untouched elsewhere; a lost track hides it; bad scenes and
+// inputs fail with messages that name them.
+#include "engine/track/demo_camera.h"
+#include "tests/apps/run_program.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <functional>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using phantom::testing::freshDirectory;
+using phantom::testing::runProgram;
+
+const fs::path kData = PHANTOM_TEST_DATA;
+const fs::path kScenes = PHANTOM_SCENES_DIR;
+
+// The demo scene and its files in `dir`, baked at a low sample count, with `edit` applied.
+fs::path demoScene(const fs::path& dir, const std::function<void(json&)>& edit = {}) {
+    for (const fs::path& file : {kScenes / "table.obj", kData / "meshes" / "probulator_bunny.obj", kData / "hdr" / "probulator_uffizi.hdr"}) {
+        fs::copy_file(file, dir / file.filename(), fs::copy_options::overwrite_existing);
+    }
+    std::ifstream in(kScenes / "demo.json");
+    json scene = json::parse(in);
+    scene["lighting"] = {{"bands", 3}};
+    if (edit) edit(scene);
+    std::ofstream(dir / "scene.json") << scene.dump(2);
+    const std::string common = " --order 3 --samples 64 --seed 1";
+    EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, "probulator_bunny.obj --out bunny.bake" + common, dir).exitCode, 0);
+    EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, "probulator_bunny.obj --receiver table.obj --out table.bake" + common, dir).exitCode, 0);
+    return dir / "scene.json";
+}
+
+cv::Mat demoFrame(uint64_t sequence) {
+    auto camera = phantom::track::openDemoCamera({640, 480});
+    std::optional<phantom::track::CapturedFrame> frame;
+    for (uint64_t i = 0; i <= sequence; ++i) frame = camera->read();
+    return frame->image;
+}
+
+cv::Mat readOutput(const fs::path& png) {
+    cv::Mat rgba = cv::imread(png.string(), cv::IMREAD_COLOR);
+    EXPECT_FALSE(rgba.empty()) << png;
+    return rgba;
+}
+
+// The demo scene's placement of the bunny and the table: marker 0, rotated +90 degrees about x,
+// lowered by 0.0333 m, as demo.json says; projected with the true pose and the demo calibration.
+std::vector<cv::Point2f> projectedModel(const fs::path& obj, uint64_t sequence) {
+    std::vector<cv::Point3d> world;
+    std::ifstream in(obj);
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("v ", 0) != 0) continue;
+        double x, y, z;
+        std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z);
+        world.emplace_back(x, -z, y - 0.0333);
+    }
+    const phantom::track::Pose pose = phantom::track::demoTruePose(sequence);
+    const phantom::track::Calibration k = phantom::track::demoCalibration({640, 480});
+    cv::Vec3d rvec;
+    cv::Rodrigues(pose.rotation, rvec);
+    std::vector<cv::Point2d> pixels;
+    cv::projectPoints(world, rvec, pose.translation, cv::Mat(k.cameraMatrix), cv::noArray(), pixels);
+    return {pixels.begin(), pixels.end()};
+}
+
+cv::Mat hullMask(const std::vector<cv::Point2f>& points, int grow) {
+    std::vector<cv::Point> hull;
+    std::vector<cv::Point> integer;
+    for (const cv::Point2f& p : points) integer.emplace_back(cvRound(p.x), cvRound(p.y));
+    cv::convexHull(integer, hull);
+    cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
+    cv::fillConvexPoly(mask, hull, cv::Scalar(255));
+    if (grow > 0) cv::dilate(mask, mask, cv::Mat(), {-1, -1}, grow);
+    if (grow < 0) cv::erode(mask, mask, cv::Mat(), {-1, -1}, -grow);
+    return mask;
+}
+
+// The largest channel difference between two BGR images over the pixels of `where`.
+int largestDifference(const cv::Mat& a, const cv::Mat& b, const cv::Mat& where) {
+    cv::Mat difference, channelMax;
+    cv::absdiff(a, b, difference);
+    std::vector<cv::Mat> channels;
+    cv::split(difference, channels);
+    channelMax = cv::max(channels[0], cv::max(channels[1], channels[2]));
+    double worst = 0;
+    cv::minMaxLoc(channelMax, nullptr, &worst, nullptr, nullptr, where);
+    return static_cast<int>(worst);
+}
+
+TEST(PhantomHmdScene, VirtualContentOnlyWhereTheTruePoseProjectsIt) {
+    const fs::path dir = freshDirectory("scene-demo");
+    demoScene(dir);
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --frames 5 --stats s.json", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("tracked 5"), std::string::npos) << run.output;
+
+    const cv::Mat output = readOutput(dir / "phantom-out" / "frame.png");
+    const cv::Mat camera = demoFrame(4);
+    const std::vector<cv::Point2f> bunny = projectedModel(dir / "probulator_bunny.obj", 4);
+    const cv::Mat table = hullMask(projectedModel(dir / "table.obj", 4), 3);
+    // Away from the table (and so from the bunny on it), the camera image only went through sRGB
+    // decode, half float and encode: within one 8-bit level.
+    EXPECT_LE(largestDifference(output, camera, ~table), 1);
+    // Inside the bunny's outline most pixels are the bunny's, not the camera's.
+    const cv::Mat inner = hullMask(bunny, -3);
+    int inside = 0, changed = 0;
+    for (int y = 0; y < 480; ++y) {
+        for (int x = 0; x < 640; ++x) {
+            if (!inner.at<uint8_t>(y, x)) continue;
+            ++inside;
+            const cv::Vec3b o = output.at<cv::Vec3b>(y, x), c = camera.at<cv::Vec3b>(y, x);
+            changed += std::abs(o[0] - c[0]) + std::abs(o[1] - c[1]) + std::abs(o[2] - c[2]) > 6;
+        }
+    }
+    ASSERT_GT(inside, 1000);
+    EXPECT_GT(changed, inside / 2) << changed << " of " << inside;
+    // The receiver only darkens: nowhere on the table outside the bunny is brighter than the camera.
+    cv::Mat brighter;
+    cv::subtract(output, camera, brighter);
+    EXPECT_LE(largestDifference(brighter, cv::Mat::zeros(480, 640, CV_8UC3), ~hullMask(bunny, 2)), 1);
+
+    std::ifstream statsFile(dir / "s.json");
+    const json stats = json::parse(statsFile);
+    EXPECT_EQ(stats["tracking"]["tracked"], 5);
+    std::vector<std::string> names;
+    for (const auto& pass : stats["passes"]) names.push_back(pass["name"]);
+    EXPECT_EQ(names, (std::vector<std::string>{"camera_upload", "camera_linearize", "camera_background", "receiver_shadow.0",
+                                               "phantom_depth", "sh_vertex_lighting.0", "output_encode", "readback"}));
+}
+
+TEST(PhantomHmdScene, ALostTrackHidesVirtualContent) {
+    const fs::path dir = freshDirectory("scene-lost");
+    demoScene(dir, [](json& scene) { scene["tracking"]["hold_frames"] = 1; });
+    fs::create_directories(dir / "frames");
+    const cv::Mat blank(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
+    for (int i = 0; i < 6; ++i) {
+        cv::imwrite((dir / "frames" / cv::format("f_%02d.png", i)).string(), i < 2 ? demoFrame(static_cast<uint64_t>(i)) : blank);
+    }
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --input frames/f_%02d.png "
+                                                  "--frames 6 --stats s.json", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    std::ifstream statsFile(dir / "s.json");
+    const json stats = json::parse(statsFile);
+    EXPECT_EQ(stats["tracking"]["tracked"], 2);
+    EXPECT_EQ(stats["tracking"]["held"], 1);
+    EXPECT_EQ(stats["tracking"]["lost"], 3);
+    EXPECT_EQ(stats["tracking"]["dropped"], 0);
+    const cv::Mat all(480, 640, CV_8UC1, cv::Scalar(255));
+    EXPECT_LE(largestDifference(readOutput(dir / "phantom-out" / "frame.png"), blank, all), 1);
+}
+
+TEST(PhantomHmdScene, AnInputThatEndsStopsTheRun) {
+    const fs::path dir = freshDirectory("scene-ends");
+    demoScene(dir);
+    fs::create_directories(dir / "frames");
+    for (int i = 0; i < 2; ++i) cv::imwrite((dir / "frames" / cv::format("f_%d.png", i)).string(), demoFrame(static_cast<uint64_t>(i)));
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --input frames/f_%d.png --frames 10", dir);
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("ended after 2 frames"), std::string::npos) << run.output;
+}
+
+TEST(PhantomHmdScene, BadScenesAndInputsNameTheProblem) {
+    const fs::path dir = freshDirectory("scene-bad");
+    demoScene(dir, [](json& scene) { scene["objects"][0]["albedo"] = {0.5, 0.5}; });
+    auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json", dir);
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("scene.json: objects[0].albedo: expected an array of 3 numbers"), std::string::npos) << run.output;
+
+    demoScene(dir);
+    run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --input missing.png", dir);
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("missing.png"), std::string::npos) << run.output;
+
+    run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --input cam:57", dir);
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("cam:57"), std::string::npos) << run.output;
+
+    // The bake of another mesh: the vertex counts differ.
+    fs::copy_file(dir / "table.bake", dir / "bunny.bake", fs::copy_options::overwrite_existing);
+    run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json", dir);
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("objects[0].bake"), std::string::npos) << run.output;
+
+    // A photo without the marker: the demo camera's calibration does not fit a 640x480 photo of
+    // another camera, so give its own intrinsics; then no marker is ever seen.
+    demoScene(dir, [](json& scene) {
+        scene["camera"] = {{"intrinsics", {{"fx", 536}, {"fy", 536}, {"cx", 342}, {"cy", 235}, {"width", 640}, {"height", 480}}}};
+    });
+    fs::remove_all(dir / "phantom-out");
+    run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --frames 3 --input " + (kData / "calib" / "left01.jpg").string(), dir);
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("no marker of the scene"), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(dir / "phantom-out" / "frame.png"));
+
+    // A calibration made for another frame size.
+    demoScene(dir, [](json& scene) {
+        scene["camera"] = {{"intrinsics", {{"fx", 536}, {"fy", 536}, {"cx", 342}, {"cy", 235}, {"width", 1280}, {"height", 720}}}};
+    });
+    run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --input demo", dir);
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("camera.intrinsics"), std::string::npos) << run.output;
+}
+
+}  // namespace
