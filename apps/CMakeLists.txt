@@ -31,13 +31,21 @@ add_executable(phantom-conformance
   phantom-conformance/case_receiver_shadow.cpp
   phantom-conformance/case_sh_projection.cpp
   phantom-conformance/case_sh_vertex_lighting.cpp
+  phantom-conformance/case_shadow_box_zpass.cpp
+  phantom-conformance/case_shadow_camera_in_volume.cpp
+  phantom-conformance/case_shadow_directional.cpp
+  phantom-conformance/case_shadow_light_near_occluder.cpp
+  phantom-conformance/case_shadow_near_plane_occluder.cpp
+  phantom-conformance/case_shadow_open_bunny.cpp
+  phantom-conformance/case_shadow_two_lights.cpp
   phantom-conformance/case_triangle_coverage.cpp
   phantom-conformance/case_two_sided_stencil.cpp
   phantom-conformance/case_validation_catches.cpp
   phantom-conformance/main.cpp
   phantom-conformance/reference_raster.cpp
-  phantom-conformance/run_one_frame.cpp)
-target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib phantom_bake phantom_sh phantom_track opencv_imgcodecs
+  phantom-conformance/run_one_frame.cpp
+  phantom-conformance/shadow_scene.cpp)
+target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib phantom_bake phantom_sh phantom_track phantom_reference opencv_imgcodecs
   opencv_imgproc)
 target_compile_definitions(phantom-conformance PRIVATE PHANTOM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 

@@ -11,5 +11,8 @@ add_library(phantom_passes STATIC
   receiver_shadow.cpp
   sh_projection.cpp
   sh_vertex_lighting.cpp
+  shadow_mask.cpp
+  shadow_silhouette.cpp
+  shadow_volume_stencil.cpp
   spin_triangle.cpp)
 target_link_libraries(phantom_passes PUBLIC phantom_graph_exec phantom_vk glm::glm)

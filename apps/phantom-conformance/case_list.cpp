@@ -28,4 +28,16 @@ std::vector<ConformanceCase> realWorldCases() {
     };
 }
 
+std::vector<ConformanceCase> virtualLightCases() {
+    return {
+        {"shadow_box_point_light_zpass", runShadowBoxPointLightZPass, false},
+        {"shadow_camera_inside_volume_zfail", runShadowCameraInsideVolume, false},
+        {"shadow_directional_light", runShadowDirectionalLight, false},
+        {"shadow_light_near_occluder", runShadowLightNearOccluder, false},
+        {"shadow_occluder_behind_near_plane", runShadowOccluderBehindNearPlane, false},
+        {"shadow_open_bunny", runShadowOpenBunny, false},
+        {"shadow_two_lights", runShadowTwoLights, false},
+    };
+}
+
 }  // namespace phantom::conformance

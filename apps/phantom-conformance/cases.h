@@ -20,6 +20,14 @@ CaseResult runShVertexLightingBunny(vk::Context& context);
 CaseResult runReceiverShadowAttenuation(vk::Context& context);
 CaseResult runShProjectionGpuMatchesCpu(vk::Context& context);
 
+CaseResult runShadowBoxPointLightZPass(vk::Context& context);
+CaseResult runShadowCameraInsideVolume(vk::Context& context);
+CaseResult runShadowDirectionalLight(vk::Context& context);
+CaseResult runShadowLightNearOccluder(vk::Context& context);
+CaseResult runShadowOccluderBehindNearPlane(vk::Context& context);
+CaseResult runShadowOpenBunny(vk::Context& context);
+CaseResult runShadowTwoLights(vk::Context& context);
+
 CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context);
 CaseResult runPhantomQuadsCoverDuckietownTags(vk::Context& context);
 

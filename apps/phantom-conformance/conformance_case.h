@@ -28,6 +28,7 @@ struct ConformanceCase {
 
 std::vector<ConformanceCase> foundationCases();
 std::vector<ConformanceCase> environmentLightingCases();
+std::vector<ConformanceCase> virtualLightCases();
 std::vector<ConformanceCase> realWorldCases();
 
 // Where cases find their data (meshes, probes): --data, by default the source tree's tests/data.

@@ -1,0 +1,41 @@
+#include "passes/shadow_mask.h"
+
+#include "engine/graph/execute.h"
+
+namespace phantom::passes {
+
+using namespace phantom::graph;
+
+namespace {
+
+vk::GraphicsPipelineDesc maskDesc(VkFormat depthStencilFormat, VkFormat maskFormat) {
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "fullscreen.vert";
+    desc.fragmentShader = "shadow_mask.frag";
+    desc.colorFormats = {maskFormat};
+    desc.depthFormat = desc.stencilFormat = depthStencilFormat;
+    desc.stencilTest = true;
+    desc.stencilFront = {VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_COMPARE_OP_EQUAL, 0xff, 0, 0};
+    desc.stencilBack = desc.stencilFront;
+    return desc;
+}
+
+}  // namespace
+
+ShadowMaskPass::ShadowMaskPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat maskFormat)
+    : layout_(context, {}, 0, 0, "shadow_mask.layout"),
+      pipeline_(context, layout_, maskDesc(depthStencilFormat, maskFormat), "shadow_mask") {}
+
+ResourceRef ShadowMaskPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil, ResourceRef mask) {
+    graph.addPass("shadow_mask." + name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        pass.read(depthStencil, Access::DepthRead);
+        mask = pass.write(mask, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
+        return [this](PassContext& ctx) {
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+        };
+    });
+    return mask;
+}
+
+}  // namespace phantom::passes

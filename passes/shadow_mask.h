@@ -1,0 +1,27 @@
+// Stencil shadow volumes, step 4 of the paper's virtual-shadow sequence: where one light's volumes
+// left the stencil count at zero, the pixel is lit. Written as a mask (1 lit, 0 in shadow) that
+// the lighting and the conformance cases read; pixels with no surface are "lit" by the same rule.
+//   reads:  the stencil of the depth-stencil image (read only)
+//   writes: the mask (colour attachment, cleared to 0 first)
+//   records: one full-screen triangle, stencil test "equal 0"
+#pragma once
+
+#include "engine/graph/builder.h"
+#include "engine/vk/pipelines.h"
+
+#include <string>
+
+namespace phantom::passes {
+
+class ShadowMaskPass {
+public:
+    ShadowMaskPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat maskFormat);
+    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
+                           graph::ResourceRef mask);
+
+private:
+    vk::PipelineLayout layout_;
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace phantom::passes
