@@ -111,3 +111,9 @@ target_compile_definitions(phantom_hmd_scene_tests PRIVATE PHANTOM_HMD_PATH="$<T
   PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
 add_dependencies(phantom_hmd_scene_tests phantom-hmd phantom-bake)
 gtest_discover_tests(phantom_hmd_scene_tests DISCOVERY_TIMEOUT 60)
+
+# The scene runtime's CPU side: traced phantoms on a real photo, lighting in each object's frame.
+add_executable(phantom_scene_assets_tests apps/scene_assets_test.cpp)
+target_link_libraries(phantom_scene_assets_tests PRIVATE phantom_scene_runtime GTest::gtest_main)
+target_compile_definitions(phantom_scene_assets_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_scene_assets_tests DISCOVERY_TIMEOUT 60)

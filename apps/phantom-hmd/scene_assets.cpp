@@ -101,19 +101,23 @@ int chooseBands(const scene::SceneDesc& scene, SceneAssets& assets) {
         return assets.bakedBands;
     }
     // The lowest order within the target for every object under this probe.
+    std::vector<std::vector<sh::OrderError>> errors;
     int bands = 1;
-    double worst = 0;
     for (const SceneObject& object : assets.objects) {
-        const uint32_t stride = object.bake.header.floatsPerVertex;
-        const std::vector<sh::OrderError> errors =
-            sh::errorByOrder(object.bake.payload, stride, assets.bakedBands, object.lighting, object.albedo);
-        const int needed = sh::lowestOrderMeeting(errors, *scene.lighting.errorTarget);
-        bands = std::max(bands, needed);
-        worst = std::max(worst, errors[static_cast<size_t>(needed - 1)].maxError);
+        errors.push_back(sh::errorByOrder(object.bake.payload, object.bake.header.floatsPerVertex, assets.bakedBands,
+                                          object.lighting, object.albedo));
+        bands = std::max(bands, sh::lowestOrderMeeting(errors.back(), *scene.lighting.errorTarget));
+    }
+    double atChosen = 0, oneFewer = 0;
+    for (const std::vector<sh::OrderError>& e : errors) {
+        atChosen = std::max(atChosen, e[static_cast<size_t>(bands - 1)].maxError);
+        if (bands > 1) oneFewer = std::max(oneFewer, e[static_cast<size_t>(bands - 2)].maxError);
     }
     std::ostringstream why;
-    why << "the lowest within lighting.error_target " << *scene.lighting.errorTarget << " (largest error at that order "
-        << worst << " of the brightest radiance)";
+    why << "the lowest within lighting.error_target " << *scene.lighting.errorTarget << " against the baked "
+        << assets.bakedBands << " bands (error " << atChosen << " of the brightest radiance";
+    if (bands > 1) why << "; " << bands - 1 << " bands: " << oneFewer;
+    why << ")";
     assets.orderChoice = why.str();
     return assets.objects.empty() ? assets.bakedBands : bands;
 }
