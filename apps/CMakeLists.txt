@@ -31,10 +31,12 @@ add_executable(phantom-conformance
   phantom-conformance/case_receiver_shadow.cpp
   phantom-conformance/case_sh_projection.cpp
   phantom-conformance/case_sh_vertex_lighting.cpp
+  phantom-conformance/case_shadow_bad_geometry.cpp
   phantom-conformance/case_shadow_box_zpass.cpp
   phantom-conformance/case_shadow_camera_in_volume.cpp
   phantom-conformance/case_shadow_directional.cpp
   phantom-conformance/case_shadow_light_near_occluder.cpp
+  phantom-conformance/case_shadow_light_scissor.cpp
   phantom-conformance/case_shadow_near_plane_occluder.cpp
   phantom-conformance/case_shadow_open_bunny.cpp
   phantom-conformance/case_shadow_two_lights.cpp

@@ -37,6 +37,8 @@ std::vector<ConformanceCase> virtualLightCases() {
         {"shadow_occluder_behind_near_plane", runShadowOccluderBehindNearPlane, false},
         {"shadow_open_bunny", runShadowOpenBunny, false},
         {"shadow_two_lights", runShadowTwoLights, false},
+        {"shadow_light_range_scissor", runShadowLightScissor, false},
+        {"shadow_bad_geometry", runShadowBadGeometry, false},
     };
 }
 

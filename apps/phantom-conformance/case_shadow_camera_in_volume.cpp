@@ -15,7 +15,7 @@ CaseResult runShadowCameraInsideVolume(vk::Context& context) {
     CaseResult result = shadowMaskResult(scene, renderShadowMasks(context, scene), passes::StencilMode::ZFail);
 
     const ShadowMaskRun forced = renderShadowMasks(context, scene, passes::StencilMode::ZPass);
-    const MaskComparison wrong = compareWithReference(scene, 0, forced.masks[0]);
+    const MaskComparison wrong = compareWithReference(scene, 0, forced.masks[0], forced.scissors[0]);
     const bool zPassFails = wrong.surface > 0 && double(wrong.differ) > 0.05 * double(wrong.surface);
     result.passed = result.passed && zPassFails;
     result.detail += "; forced z-pass: " + wrong.describe() + (zPassFails ? " (wrong, as expected)" : " (should be wrong)");

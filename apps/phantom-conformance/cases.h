@@ -27,6 +27,8 @@ CaseResult runShadowLightNearOccluder(vk::Context& context);
 CaseResult runShadowOccluderBehindNearPlane(vk::Context& context);
 CaseResult runShadowOpenBunny(vk::Context& context);
 CaseResult runShadowTwoLights(vk::Context& context);
+CaseResult runShadowLightScissor(vk::Context& context);
+CaseResult runShadowBadGeometry(vk::Context& context);
 
 CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context);
 CaseResult runPhantomQuadsCoverDuckietownTags(vk::Context& context);

@@ -183,7 +183,8 @@ ShadowMaskRun renderShadowMasks(vk::Context& context, const ShadowScene& sceneDe
                                               mode == passes::StencilMode::ZFail));
         }
         const std::string name = "light" + std::to_string(l);
-        depth = stencil.add(graph, name, depth, volumes, clip, mode, passes::lightScissor(view, light), true);
+        run.scissors.push_back(passes::lightScissor(view, light));
+        depth = stencil.add(graph, name, depth, volumes, clip, mode, run.scissors.back(), true);
         ResourceRef mask = graph.createImage("shadow_mask." + name, {kMaskFormat, width, height, 1, false});
         mask = maskPass.add(graph, name, depth, mask);
         graph.markOutput(passes::addReadback(graph, "copy_shadow_mask." + name, mask, readbackRefs[l]));
@@ -201,11 +202,18 @@ ShadowMaskRun renderShadowMasks(vk::Context& context, const ShadowScene& sceneDe
 }
 
 std::string MaskComparison::describe() const {
-    return std::to_string(surface) + " surface px (" + std::to_string(shadowed) + " shadowed), " + std::to_string(differ) +
-           " differ (" + std::to_string(offEdge) + " off a shadow edge)";
+    std::string text = std::to_string(surface) + " surface px (" + std::to_string(shadowed) + " shadowed), " +
+                       std::to_string(differ) + " differ (" + std::to_string(offEdge) + " off a shadow edge)";
+    if (outsideScissor > 0) {
+        text += ", " + std::to_string(outsideScissor) + " outside the scissor (" +
+                std::to_string(referenceShadowedOutsideScissor) + " shadowed if the range were ignored, " +
+                std::to_string(shadowedOutsideScissor) + " touched)";
+    }
+    return text;
 }
 
-MaskComparison compareWithReference(const ShadowScene& scene, size_t light, const std::vector<uint8_t>& mask) {
+MaskComparison compareWithReference(const ShadowScene& scene, size_t light, const std::vector<uint8_t>& mask,
+                                    const passes::PixelRect& scissor) {
     const passes::ShadowView view = shadowView(scene.camera);
     const reference::PinholeView pinhole{view.fx, view.fy, view.cx, view.cy, view.width, view.height, view.cameraFromWorld};
     const passes::ShadowLight& l = scene.lights[light];
@@ -217,6 +225,14 @@ MaskComparison compareWithReference(const ShadowScene& scene, size_t light, cons
     MaskComparison result;
     for (size_t i = 0; i < expected.state.size(); ++i) {
         if (expected.state[i] == reference::PixelState::NoSurface) continue;
+        const auto x = static_cast<int64_t>(i % view.width), y = static_cast<int64_t>(i / view.width);
+        if (x < scissor.x || y < scissor.y || x >= scissor.x + int64_t{scissor.width} ||
+            y >= scissor.y + int64_t{scissor.height}) {
+            ++result.outsideScissor;
+            result.shadowedOutsideScissor += mask[i] < 128 ? 1 : 0;
+            result.referenceShadowedOutsideScissor += expected.state[i] == reference::PixelState::Shadowed ? 1 : 0;
+            continue;
+        }
         ++result.surface;
         const bool shadowed = expected.state[i] == reference::PixelState::Shadowed;
         result.shadowed += shadowed ? 1 : 0;
@@ -233,9 +249,10 @@ CaseResult shadowMaskResult(const ShadowScene& scene, const ShadowMaskRun& run,
     result.tolerance = 0.005;
     result.passed = true;
     for (size_t l = 0; l < scene.lights.size(); ++l) {
-        const MaskComparison c = compareWithReference(scene, l, run.masks[l]);
+        const MaskComparison c = compareWithReference(scene, l, run.masks[l], run.scissors[l]);
         const bool modeOk = !expectedMode || run.modes[l] == *expectedMode;
         const bool ok = modeOk && c.shadowed > 0 && c.shadowed < c.surface && c.offEdge == 0 &&
+                        c.shadowedOutsideScissor == 0 &&
                         c.equalFraction() >= 1.0 - result.tolerance;
         result.passed = result.passed && ok;
         result.error = std::max(result.error, 1.0 - c.equalFraction());

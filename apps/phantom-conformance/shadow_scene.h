@@ -37,6 +37,7 @@ passes::ShadowView shadowView(const ShadowCamera& camera);
 struct ShadowMaskRun {
     std::vector<std::vector<uint8_t>> masks;  // per light, row-major, 255 lit and 0 in shadow
     std::vector<passes::StencilMode> modes;   // per light, as chosen (or forced)
+    std::vector<passes::PixelRect> scissors;  // per light, from its range
     std::vector<std::string> casterReports;   // per mesh, what was done with its open edges
 };
 
@@ -48,11 +49,17 @@ struct MaskComparison {
     size_t shadowed = 0;  // of those, in shadow by the reference
     size_t differ = 0;
     size_t offEdge = 0;   // differing pixels that are not on a shadow edge
+    size_t outsideScissor = 0;         // surface pixels outside the light's scissor (not compared)
+    size_t shadowedOutsideScissor = 0; // of those, left in shadow: the scissor was not applied
+    size_t referenceShadowedOutsideScissor = 0;  // of those, in shadow by the reference (ignoring range)
     double equalFraction() const { return surface ? 1.0 - double(differ) / double(surface) : 0.0; }
     std::string describe() const;
 };
 
-MaskComparison compareWithReference(const ShadowScene& scene, size_t light, const std::vector<uint8_t>& mask);
+// Pixels outside `scissor` lie beyond the light's range: they are not compared with the
+// reference, but must have been left untouched (lit).
+MaskComparison compareWithReference(const ShadowScene& scene, size_t light, const std::vector<uint8_t>& mask,
+                                    const passes::PixelRect& scissor);
 
 // Passes when every light's mask has lit and shadowed pixels, at least 99.5% of surface pixels
 // equal and every difference on a shadow edge, and each light used `expectedMode` (if given).
