@@ -11,6 +11,9 @@ add_executable(phantom_camera_upload_bench camera_upload_bench.cpp)
 target_link_libraries(phantom_camera_upload_bench PRIVATE phantom_passes phantom_track)
 target_compile_definitions(phantom_camera_upload_bench PRIVATE PHANTOM_BENCH_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 
+add_executable(phantom_tracking_bench tracking_bench.cpp)
+target_link_libraries(phantom_tracking_bench PRIVATE phantom_track opencv_imgproc)
+
 add_executable(phantom_sh_study sh_study.cpp svg_plot.cpp)
 target_link_libraries(phantom_sh_study PRIVATE phantom_bake phantom_reference)
 target_compile_definitions(phantom_sh_study PRIVATE PHANTOM_BENCH_DATA="${PROJECT_SOURCE_DIR}/tests/data")

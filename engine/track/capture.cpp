@@ -42,7 +42,7 @@ cv::Mat readImage(const std::string& path, const std::string& spec) {
 
 class StillImage final : public CaptureSource {
 public:
-    explicit StillImage(const std::string& path) : path_(path), image_(readImage(path, path)) {}
+    explicit StillImage(const std::string& path) : path_(path), image_(readImage(path, "image input")) {}
     std::optional<CapturedFrame> read() override { return stamped(image_.clone(), next_++); }
     std::string describe() const override { return "image " + path_ + " (" + sizeText(frameSize()) + ")"; }
     bool live() const override { return false; }

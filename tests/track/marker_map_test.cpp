@@ -5,6 +5,7 @@
 #include "engine/track/marker_map.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -132,6 +133,39 @@ TEST(MarkerMap, AllCornersTogetherBeatEveryTagAlone) {
         EXPECT_LT(all.degrees, 0.25);
         EXPECT_LT(all.relativeTranslation, 0.005);
         EXPECT_LT(pose->cameraFromWorld.reprojectionError, 0.5);
+    }
+}
+
+TEST(MarkerMap, CornersProjectedThroughADistortingLensGiveTheExactPose) {
+    // Detections made by OpenCV's own projection with radial and tangential distortion: the pose
+    // must undo the distortion, not just fit it approximately.
+    Calibration lens = camera();
+    lens.distortion = {-0.28, 0.09, 0.001, -0.0015, 0.0};
+    const std::vector<MappedTag> tags = worldTags();
+    const Pose truth = lookAt({-0.2, -0.4, 0.4}, {0.02, 0.01, 0});
+    cv::Mat rvec;
+    cv::Rodrigues(cv::Mat(truth.rotation), rvec);
+    std::vector<TagDetection> detections;
+    for (const MappedTag& tag : tags) {
+        std::vector<cv::Point3d> world;
+        for (const cv::Point3d& c : tagCorners(tag.size)) {
+            const cv::Vec3d w = tag.worldFromTag.rotation * cv::Vec3d(c.x, c.y, c.z) + tag.worldFromTag.translation;
+            world.emplace_back(w[0], w[1], w[2]);
+        }
+        std::vector<cv::Point2d> image;
+        cv::projectPoints(world, rvec, cv::Mat(truth.translation), cv::Mat(lens.cameraMatrix), cv::Mat(lens.distortion, true), image);
+        TagDetection detection;
+        detection.id = tag.id;
+        std::copy(image.begin(), image.end(), detection.corners.begin());
+        detections.push_back(detection);
+    }
+    for (const std::vector<MappedTag>& map : {tags, std::vector<MappedTag>{tags[3]}}) {
+        const std::optional<CameraPose> pose = estimateCameraPose(detections, MarkerMap(map), lens, std::nullopt);
+        ASSERT_TRUE(pose.has_value());
+        EXPECT_EQ(pose->idsUsed.size(), map.size());
+        EXPECT_LT(rotationAngle(pose->cameraFromWorld.rotation, truth.rotation), 1e-6);
+        EXPECT_LT(cv::norm(pose->cameraFromWorld.translation - truth.translation), 1e-6);
+        EXPECT_LT(pose->cameraFromWorld.reprojectionError, 1e-4);
     }
 }
 
