@@ -17,3 +17,6 @@ target_link_libraries(phantom_tracking_bench PRIVATE phantom_track opencv_imgpro
 add_executable(phantom_sh_study sh_study.cpp svg_plot.cpp)
 target_link_libraries(phantom_sh_study PRIVATE phantom_bake phantom_reference)
 target_compile_definitions(phantom_sh_study PRIVATE PHANTOM_BENCH_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
+add_executable(phantom_shadow_volume_bench shadow_volume_bench.cpp)
+target_link_libraries(phantom_shadow_volume_bench PRIVATE phantom_passes phantom_scene phantom_track)

@@ -2,6 +2,7 @@
 
 #include "engine/graph/execute.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -17,7 +18,7 @@ struct Push {
     uint32_t triangleCount;
     uint32_t edgeCount;
     uint32_t caps;
-    uint32_t padding;
+    uint32_t capacity;
 };
 
 constexpr uint32_t kWorkgroupSize = 64;  // shadow_silhouette.comp's local_size_x
@@ -78,12 +79,17 @@ ShadowOccluder::ShadowOccluder(const vk::Context& context, const OccluderArrays&
 }
 
 ShadowSilhouettePass::ShadowSilhouettePass(const vk::Context& context)
-    : resetLayout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}, 0, 0,
+    : maxStorageVertices_(context.properties().limits.maxStorageBufferRange / sizeof(glm::vec4)),
+      resetLayout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}, 0, 0,
                    "draw_indirect_reset.layout"),
       reset_(context, resetLayout_, "draw_indirect_reset.comp", "draw_indirect_reset"),
       layout_(context, std::vector<vk::Binding>(6, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}),
               sizeof(Push), VK_SHADER_STAGE_COMPUTE_BIT, "shadow_silhouette.layout"),
       pipeline_(context, layout_, "shadow_silhouette.comp", "shadow_silhouette") {}
+
+uint64_t ShadowSilhouettePass::volumeCapacity(const ShadowOccluder& occluder) const {
+    return std::min(occluder.maxVolumeVertices(), maxStorageVertices_);
+}
 
 ShadowVolume ShadowSilhouettePass::add(GraphBuilder& graph, const std::string& name, ResourceRef occluderBuffer,
                                        const ShadowOccluder& occluder, const ShadowLight& light,
@@ -103,11 +109,12 @@ ShadowVolume ShadowSilhouettePass::add(GraphBuilder& graph, const std::string& n
     });
     graph.addPass("shadow_silhouette." + name, QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(occluderBuffer, Access::StorageReadCompute);
-        const VkDeviceSize bytes = VkDeviceSize{occluder.maxVolumeVertices()} * sizeof(glm::vec4);
+        const uint64_t capacity = volumeCapacity(occluder);
+        const VkDeviceSize bytes = capacity * sizeof(glm::vec4);
         volume.vertices = pass.write(pass.createBuffer("shadow_volume." + name, bytes), Access::StorageWriteCompute);
         volume.drawCommand = pass.write(volume.drawCommand, Access::StorageReadWriteCompute);
         const Push push{worldFromModel, homogeneousLight(light), occluder.triangleCount(), occluder.edgeCount(),
-                        caps ? 1u : 0u, 0u};
+                        caps ? 1u : 0u, static_cast<uint32_t>(capacity)};
         const uint32_t threads = occluder.triangleCount() + occluder.edgeCount();
         return [this, &occluder, input = occluderBuffer.id, vertices = volume.vertices.id,
                 command = volume.drawCommand.id, push, threads](PassContext& ctx) {

@@ -40,8 +40,8 @@ public:
     const std::string& name() const { return name_; }
     uint32_t triangleCount() const { return triangleCount_; }
     uint32_t edgeCount() const { return edgeCount_; }
-    // Room for the worst case: every triangle capped and every face of every edge extruded.
-    uint32_t maxVolumeVertices() const { return 6 * triangleCount_ + 6 * edgeFaceCount_; }
+    // The worst case: every triangle capped and every face of every edge extruded.
+    uint64_t maxVolumeVertices() const { return 6 * uint64_t{triangleCount_} + 6 * uint64_t{edgeFaceCount_}; }
 
     struct Section {
         VkDeviceSize offset = 0, size = 0;
@@ -66,11 +66,17 @@ public:
 
     // `occluderBuffer`: the occluder's buffer imported into `graph` (usage storage). Caps are
     // written only for z-fail. Throws std::invalid_argument for a non-finite light.
+    // The volume buffer holds the worst case, or as many vertices as one storage buffer binding may
+    // (maxStorageBufferRange) when that is less; geometry past it is dropped, never written out of
+    // bounds (a real silhouette is far smaller than the worst case).
     ShadowVolume add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef occluderBuffer,
                      const ShadowOccluder& occluder, const ShadowLight& light, const glm::mat4& worldFromModel,
                      bool caps);
 
+    uint64_t volumeCapacity(const ShadowOccluder& occluder) const;
+
 private:
+    uint64_t maxStorageVertices_ = 0;
     vk::PipelineLayout resetLayout_;
     vk::Pipeline reset_;
     vk::PipelineLayout layout_;

@@ -27,7 +27,20 @@ layout(push_constant) uniform Push {
     uint triangleCount;
     uint edgeCount;
     uint caps;
+    uint capacity;  // vertices the volume buffer holds
 } push;
+
+// Room for n vertices, or ~0u when the buffer is full: the count never passes the capacity, so the
+// indirect draw never reads past what was written (a compare-and-swap loop, not a bare atomicAdd).
+uint allocate(uint n) {
+    uint used = draw.vertexCount;
+    while (used + n <= push.capacity) {
+        uint seen = atomicCompSwap(draw.vertexCount, used, used + n);
+        if (seen == used) return used;
+        used = seen;
+    }
+    return ~0u;
+}
 
 vec3 worldPosition(uint vertex) {
     precise vec4 p = push.worldFromModel * vec4(positions.position[vertex].xyz, 1.0);
@@ -61,7 +74,8 @@ void writeCaps(uint triangle) {
         i2 = swap;
     }
     vec3 p0 = worldPosition(i0), p1 = worldPosition(i1), p2 = worldPosition(i2);
-    uint base = atomicAdd(draw.vertexCount, 6u);
+    uint base = allocate(6u);
+    if (base == ~0u) return;
     volume.vertex[base + 0] = vec4(p0, 1.0);
     volume.vertex[base + 1] = vec4(p1, 1.0);
     volume.vertex[base + 2] = vec4(p2, 1.0);
@@ -90,7 +104,8 @@ void writeEdge(uint e) {
     vec4 nearFrom = vec4(from, 1.0), nearTo = vec4(to, 1.0);
     vec4 farFrom = atInfinity(from), farTo = atInfinity(to);
     uint copies = uint(abs(m));
-    uint base = atomicAdd(draw.vertexCount, 6u * copies);
+    uint base = allocate(6u * copies);
+    if (base == ~0u) return;
     for (uint c = 0; c < copies; ++c) {
         uint v = base + 6u * c;
         volume.vertex[v + 0] = nearTo;
