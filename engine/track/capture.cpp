@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <regex>
 
 namespace phantom::track {
 
@@ -67,19 +66,23 @@ struct SequencePattern {
     }
 };
 
+bool allDigits(const std::string& text) {
+    return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
 std::optional<SequencePattern> parsePattern(const std::string& spec) {
-    static const std::regex field(R"(%(0?)(\d*)d)");
-    std::smatch m;
-    if (!std::regex_search(spec, m, field)) return std::nullopt;
-    const std::string suffix = m.suffix().str();
-    if (suffix.find('%') != std::string::npos || m.prefix().str().find('%') != std::string::npos) {
-        throw CaptureError(spec + ": an image-sequence pattern needs exactly one %d field");
+    const size_t percent = spec.find('%');
+    if (percent == std::string::npos) return std::nullopt;
+    const size_t d = spec.find('d', percent);
+    const std::string flags = d == std::string::npos ? "" : spec.substr(percent + 1, d - percent - 1);
+    if (d == std::string::npos || (!flags.empty() && !allDigits(flags)) || flags.size() > 2 || spec.find('%', percent + 1) != std::string::npos) {
+        throw CaptureError(spec + ": an image-sequence pattern needs exactly one %d field (%d or %0Nd, e.g. img_%04d.png)");
     }
     SequencePattern pattern;
-    pattern.prefix = m.prefix().str();
-    pattern.suffix = suffix;
-    pattern.zeroPadded = m[1].length() > 0;
-    pattern.width = m[2].length() > 0 ? std::stoi(m[2].str()) : 0;
+    pattern.prefix = spec.substr(0, percent);
+    pattern.suffix = spec.substr(d + 1);
+    pattern.zeroPadded = !flags.empty() && flags[0] == '0';
+    pattern.width = flags.empty() ? 0 : std::stoi(flags);
     return pattern;
 }
 
@@ -173,9 +176,7 @@ private:
 };
 
 std::optional<int> parseInteger(const std::string& text) {
-    if (text.empty() || text.size() > 6 || !std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); })) {
-        return std::nullopt;
-    }
+    if (!allDigits(text) || text.size() > 6) return std::nullopt;
     return std::stoi(text);
 }
 
@@ -191,10 +192,11 @@ std::unique_ptr<CaptureSource> openCamera(const std::string& spec) {
 
 std::unique_ptr<CaptureSource> openDemo(const std::string& spec) {
     if (spec == "demo") return openDemoCamera(cv::Size(640, 480));
-    static const std::regex sized(R"(demo:(\d{1,5})x(\d{1,5}))");
-    std::smatch m;
-    if (!std::regex_match(spec, m, sized)) throw CaptureError(spec + ": the demo camera is 'demo' or 'demo:WxH' (for example demo:1280x720)");
-    return openDemoCamera(cv::Size(std::stoi(m[1].str()), std::stoi(m[2].str())));
+    const std::string size = spec.substr(5);
+    const size_t x = size.find('x');
+    const std::optional<int> width = parseInteger(size.substr(0, x)), height = x == std::string::npos ? std::nullopt : parseInteger(size.substr(x + 1));
+    if (!width || !height) throw CaptureError(spec + ": the demo camera is 'demo' or 'demo:WxH' (for example demo:1280x720)");
+    return openDemoCamera(cv::Size(*width, *height));
 }
 
 bool isImageFile(const std::string& path) {

@@ -37,10 +37,11 @@ struct CameraPose {
     bool ambiguous = false;  // one tag used, and both of its planar candidates fit about equally well
 };
 
-// Detections of ids not in the map are ignored; nullopt when no mapped tag is in view. The initial
-// guess is the single-tag IPPE candidate (or `previous`) that best reprojects every used corner;
-// with one tag, the candidate closer to `previous` (estimateTagPose). It is then refined by
-// Levenberg-Marquardt over all corners, with the calibration's distortion.
+// Detections of ids not in the map, and repeats of an id already used, are ignored; nullopt when no
+// mapped tag is in view. The initial guess is the single-tag IPPE candidate (or `previous`) that
+// best reprojects every used corner; with one tag, the candidate closer to `previous`
+// (estimateTagPose). It is then refined by Levenberg-Marquardt over all corners, with the
+// calibration's distortion.
 std::optional<CameraPose> estimateCameraPose(const std::vector<TagDetection>& detections, const MarkerMap& map,
                                              const Calibration& calibration, const std::optional<Pose>& previous,
                                              double ambiguityPixels = 1.0);

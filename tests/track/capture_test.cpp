@@ -136,6 +136,7 @@ TEST_F(CaptureTest, BadInputsNameTheInputAndTheProblem) {
     expectCaptureError(path("garbage.png"), {path("garbage.png"), "not a readable image"});
     expectCaptureError(path("none_%03d.png"), {path("none_%03d.png"), "no file matches", path("none_000.png"), path("none_001.png")});
     expectCaptureError(path("two_%d_%d.png"), {"exactly one %d"});
+    expectCaptureError(path("name_%s.png"), {path("name_%s.png"), "exactly one %d"});
     expectCaptureError(path("missing.avi"), {path("missing.avi"), "no such file"});
     std::ofstream(path("garbage.avi")) << "not a video at all";
     expectCaptureError(path("garbage.avi"), {path("garbage.avi"), "video"});
