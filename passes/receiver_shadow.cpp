@@ -17,54 +17,75 @@ struct Push {
     uint32_t coefficients;
 };
 
-vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat) {
+vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat) {
     vk::GraphicsPipelineDesc desc;
     desc.vertexShader = "receiver_shadow.vert";
     desc.fragmentShader = "vertex_color.frag";
     desc.vertexInput = {4 * sizeof(float), {VK_FORMAT_R32G32B32A32_SFLOAT}};
     desc.colorFormats = {colorFormat};
     desc.blend = vk::GraphicsPipelineDesc::Blend::Multiply;
+    desc.depthFormat = depthFormat;
+    desc.depthTest = depthFormat != VK_FORMAT_UNDEFINED;
+    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;  // the receiver is itself in the phantoms' depth
     return desc;
 }
 
 }  // namespace
 
-ReceiverShadowPass::ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat)
-    : layout_(context,
+ReceiverShadowPass::ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat)
+    : depthFormat_(depthFormat),
+      layout_(context,
               {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "receiver_shadow.layout"),
-      pipeline_(context, layout_, pipelineDesc(colorFormat), "receiver_shadow") {}
+      pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat), "receiver_shadow") {}
 
-ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, const Receiver& receiver,
-                                    ResourceRef lighting, const glm::mat4& transform, uint32_t bands) {
-    return addLive(graph, target, receiver, lighting, [transform] { return std::optional<glm::mat4>(transform); }, bands);
-}
-
-ResourceRef ReceiverShadowPass::addLive(GraphBuilder& graph, ResourceRef target, const Receiver& receiver,
-                                        ResourceRef lighting, LiveTransform transform, uint32_t bands,
-                                        const std::string& name) {
+void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, ResourceRef lighting, uint32_t bands) const {
     if (bands < 1 || bands > receiver.bakedBands) {
         throw std::invalid_argument("receiver lighting order " + std::to_string(bands) + " is outside 1.." +
                                     std::to_string(receiver.bakedBands));
     }
-    graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        pass.read(receiver.positions, Access::VertexBuffer);
-        if (receiver.indices) pass.read(*receiver.indices, Access::IndexBuffer);
-        pass.read(receiver.bake, Access::StorageReadGraphics);
-        pass.read(lighting, Access::StorageReadGraphics);
+    pass.read(receiver.positions, Access::VertexBuffer);
+    if (receiver.indices) pass.read(*receiver.indices, Access::IndexBuffer);
+    pass.read(receiver.bake, Access::StorageReadGraphics);
+    pass.read(lighting, Access::StorageReadGraphics);
+}
+
+void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, uint32_t lighting,
+                                const glm::mat4& transform, uint32_t bands) const {
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+    vk::DescriptorPush()
+        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake.id))
+        .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
+        .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+    const Push push{transform, bands, receiver.bakedBands * receiver.bakedBands};
+    vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+    drawMesh(ctx, receiver.positions, receiver.indices, receiver.vertexCount, receiver.indexCount);
+}
+
+ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, const Receiver& receiver,
+                                    ResourceRef lighting, const glm::mat4& transform, uint32_t bands) {
+    if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument("receiver_shadow: a pass with depth is added with addLive");
+    graph.addPass("receiver_shadow", QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        declare(pass, receiver, lighting, bands);
         target = pass.write(target, Access::ColorAttachment);
+        return [this, receiver, lighting = lighting.id, transform, bands](PassContext& ctx) {
+            record(ctx, receiver, lighting, transform, bands);
+        };
+    });
+    return target;
+}
+
+ColorDepth ReceiverShadowPass::addLive(GraphBuilder& graph, ColorDepth target, const Receiver& receiver,
+                                       ResourceRef lighting, LiveTransform transform, uint32_t bands,
+                                       const std::string& name) {
+    if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
+    graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        declare(pass, receiver, lighting, bands);
+        target.color = pass.write(target.color, Access::ColorAttachment);
+        pass.read(target.depth, Access::DepthRead);
         return [this, receiver, lighting = lighting.id, transform = std::move(transform), bands](PassContext& ctx) {
-            const std::optional<glm::mat4> now = transform();
-            if (!now) return;
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            vk::DescriptorPush()
-                .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake.id))
-                .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
-                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-            const Push push{*now, bands, receiver.bakedBands * receiver.bakedBands};
-            vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            drawMesh(ctx, receiver.positions, receiver.indices, receiver.vertexCount, receiver.indexCount);
+            if (const std::optional<glm::mat4> now = transform()) record(ctx, receiver, lighting, *now, bands);
         };
     });
     return target;

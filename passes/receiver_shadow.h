@@ -3,7 +3,9 @@
 // virtual object to without it, under the current probe.
 //   reads:  receiver positions (vertex buffer), indices, the receiver bake (storage buffer),
 //           the probe's SH coefficients (storage buffer)
-//   writes: the colour target, by multiplicative blending (destination x ratio)
+//   writes: the colour target, by multiplicative blending (destination x ratio); when made with a
+//           depth format it tests (read-only) against the phantoms' depth, so a real object in
+//           front of the receiver keeps its pixels
 //   records: one draw per receiver
 #pragma once
 
@@ -28,15 +30,20 @@ struct Receiver {
 
 class ReceiverShadowPass {
 public:
-    ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat);
+    ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat = VK_FORMAT_UNDEFINED);
     graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
                            graph::ResourceRef lighting, const glm::mat4& transform, uint32_t bands);
-    // The same with this frame's transform asked for while recording (nothing drawn without one).
-    graph::ResourceRef addLive(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
-                               graph::ResourceRef lighting, LiveTransform transform, uint32_t bands,
-                               const std::string& name = "receiver_shadow");
+    // Tested against the phantoms' depth, with this frame's transform asked for while recording
+    // (nothing drawn without one).
+    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const Receiver& receiver, graph::ResourceRef lighting,
+                       LiveTransform transform, uint32_t bands, const std::string& name);
 
 private:
+    void declare(graph::PassBuilder& pass, const Receiver& receiver, graph::ResourceRef lighting, uint32_t bands) const;
+    void record(const graph::PassContext& ctx, const Receiver& receiver, uint32_t lighting, const glm::mat4& transform,
+                uint32_t bands) const;
+
+    VkFormat depthFormat_;
     vk::PipelineLayout layout_;
     vk::Pipeline pipeline_;
 };

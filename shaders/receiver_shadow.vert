@@ -21,6 +21,10 @@ layout(location = 0) out vec3 ratio;
 
 void main() {
     gl_Position = push.transform * position;
+    // The receiver is itself in the phantoms' depth, drawn by another shader; nothing makes the two
+    // round alike, so pull it towards the camera by 2e-6 in depth (about 30 float steps near 1, or
+    // 0.1 mm at 1 m with a 2 cm near plane) before the LESS_OR_EQUAL test.
+    gl_Position.z -= 2e-6 * gl_Position.w;
     gl_PointSize = 1.0;
     const uint base = uint(gl_VertexIndex) * (1u + 2u * push.coefficients);
     vec3 shadowed = vec3(0.0), open = vec3(0.0);

@@ -5,6 +5,7 @@
 #include "apps/phantom-hmd/demo_frame.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_run.h"
+#include "engine/track/tag_detector.h"
 #include "engine/graph/dump.h"
 #include "engine/io/atomic_file.h"
 
@@ -30,6 +31,9 @@ struct Options {
     std::string scene;
     std::string input;
     double paceFps = 0;
+    std::string calib;
+    std::string quality;
+    track::DetectorSettings detector;
 };
 
 const char* deviceTypeName(VkPhysicalDeviceType type) {
@@ -150,12 +154,34 @@ int main(int argc, char** argv) {
     app.add_option("--pace", options.paceFps, "play a file input as a live camera at this many frames per second")
         ->needs(scene)
         ->check(CLI::PositiveNumber);
+    app.add_option("--calib", options.calib, "OpenCV calibration (YAML/XML) instead of the scene's camera")->needs(scene);
+    auto* quality = app.add_option("--quality", options.quality, "speed against accuracy: fast, balanced or reference")
+                        ->check(CLI::IsMember({"fast", "balanced", "reference"}))
+                        ->needs(scene);
+    track::DetectorSettings& d = options.detector;
+    auto* family = app.add_option("--family", d.family, "tag family (scenes)")->needs(scene);
+    auto* decimate = app.add_option("--decimate", d.decimate, "quad decimation (scenes)")->check(CLI::Range(1.0f, 16.0f))->needs(scene);
+    auto* sigma = app.add_option("--sigma", d.sigma, "blur before quad detection (scenes)")->check(CLI::NonNegativeNumber)->needs(scene);
+    auto* refine = app.add_option("--refine-edges", d.refineEdges, "refine quad edges, 0 or 1 (scenes)")->needs(scene);
+    auto* sharpening = app.add_option("--sharpening", d.sharpening, "decode sharpening (scenes)")->needs(scene);
+    auto* threads = app.add_option("--threads", d.threads, "detector threads (scenes)")->check(CLI::Range(1, 64))->needs(scene);
+    auto* size = app.get_option("--size");
     return apps::runMain(app, argc, argv, [&] {
         if (options.listDevices) return listDevices();
         if (!options.scene.empty()) {
             if (options.stereo) throw CLI::ValidationError("--stereo", "scenes render one view for now");
             apps::SceneRunOptions run{options.device, options.scene, options.input, options.frames, options.framesInFlight,
-                                      options.paceFps, options.out, options.stats, options.dumpGraph};
+                                      options.paceFps, options.out, options.stats, options.dumpGraph, {}};
+            apps::SceneOverrides& o = run.overrides;
+            o.calib = options.calib;
+            if (quality->count()) o.quality = options.quality;
+            if (size->count()) o.size = options.size;
+            if (family->count()) o.family = d.family;
+            if (decimate->count()) o.decimate = d.decimate;
+            if (sigma->count()) o.sigma = d.sigma;
+            if (refine->count()) o.refineEdges = d.refineEdges;
+            if (sharpening->count()) o.sharpening = d.sharpening;
+            if (threads->count()) o.threads = d.threads;
             return apps::runScene(run);
         }
         return run(options, parseSize(options.size, options.stereo));

@@ -48,7 +48,7 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
       background_(context, kLinearFormat, 0, "camera_background"),
       encode_(context, kOutputFormat, 0, "output_encode"),
       phantomDepth_(context, kDepthFormat),
-      receiverShadow_(context, kLinearFormat),
+      receiverShadow_(context, kLinearFormat, kDepthFormat),
       shLighting_(context, kLinearFormat, kDepthFormat) {
     for (const ScenePhantom& phantom : assets.phantoms) {
         phantoms_.push_back(upload(phantom.mesh, phantom.worldFromModel, "phantom." + phantom.name));
@@ -139,23 +139,7 @@ GraphDecl SceneFrame::buildGraph() {
     ResourceRef frame =
         background_.add(graph, linear, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, false}));
 
-    for (size_t i = 0; i < receivers_.size(); ++i) {
-        const GpuReceiver& r = receivers_[i];
-        const GpuMesh& mesh = phantoms_[r.phantom];
-        const std::string name = "receiver" + std::to_string(i);
-        passes::Receiver receiver;
-        receiver.positions = importStatic(graph, name + ".positions", mesh.positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-        receiver.indices = importStatic(graph, name + ".indices", mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-        receiver.bake = importStatic(graph, name + ".bake", r.bake, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-        receiver.vertexCount = mesh.vertexCount;
-        receiver.indexCount = mesh.indexCount;
-        receiver.bakedBands = r.bakedBands;
-        const ResourceRef lighting = importStatic(graph, name + ".lighting", r.lighting, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-        frame = receiverShadow_.addLive(graph, frame, receiver, lighting, transformOf(mesh.worldFromModel),
-                                        static_cast<uint32_t>(bands_), "receiver_shadow." + std::to_string(i));
-    }
-
-    if (!objects_.empty()) {
+    if (!receivers_.empty() || !objects_.empty()) {
         std::vector<passes::PhantomMesh> phantoms;
         for (size_t i = 0; i < phantoms_.size(); ++i) {
             const GpuMesh& mesh = phantoms_[i];
@@ -166,7 +150,22 @@ GraphDecl SceneFrame::buildGraph() {
         }
         passes::ColorDepth target{
             frame, phantomDepth_.add(graph, graph.createImage("scene_depth", {kDepthFormat, width_, height_, 1, false}),
-                                     std::move(phantoms))};
+                                     phantoms)};
+        for (size_t i = 0; i < receivers_.size(); ++i) {
+            const GpuReceiver& r = receivers_[i];
+            const passes::PhantomMesh& mesh = phantoms[r.phantom];
+            passes::Receiver receiver;
+            receiver.positions = mesh.positions;
+            receiver.indices = mesh.indices;
+            receiver.bake = importStatic(graph, "receiver" + std::to_string(i) + ".bake", r.bake, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+            receiver.vertexCount = mesh.vertexCount;
+            receiver.indexCount = mesh.indexCount;
+            receiver.bakedBands = r.bakedBands;
+            const ResourceRef lighting = importStatic(graph, "receiver" + std::to_string(i) + ".lighting", r.lighting,
+                                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+            target = receiverShadow_.addLive(graph, target, receiver, lighting, mesh.transform, static_cast<uint32_t>(bands_),
+                                             "receiver_shadow." + std::to_string(i));
+        }
         for (size_t i = 0; i < objects_.size(); ++i) {
             const GpuObject& o = objects_[i];
             const std::string name = "object" + std::to_string(i);

@@ -1,7 +1,7 @@
 // A scene's frame through the graph: the camera frame uploaded (transfer lane), linearised or
-// undistorted (async compute), drawn as the real world behind; the receivers' phantom shadows
-// multiplied into it; the phantoms into depth; the virtual objects, SH-lit per vertex and
-// depth-tested against the phantoms; the linear frame encoded into the sRGB output and read back.
+// undistorted (async compute), drawn as the real world behind; the phantoms into depth; the
+// receivers' phantom shadows multiplied into the camera pixels they cover where no phantom is in
+// front; the virtual objects, SH-lit per vertex and depth-tested against the phantoms; the linear frame encoded into the sRGB output and read back.
 // The camera pose of the frame is set before it is submitted: the graph never changes with it.
 #pragma once
 

@@ -16,6 +16,8 @@ namespace phantom::apps {
 
 namespace {
 
+constexpr double kFilePlaybackFps = 30.0;  // a file's frame rate when --pace does not give one
+
 void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std::string& input) {
     std::printf("scene %s: input %s, %dx%d, fx %.2f fy %.2f%s\n", scene.file.c_str(), input.c_str(),
                 assets.calibration.width, assets.calibration.height, assets.calibration.fx(), assets.calibration.fy(),
@@ -38,11 +40,49 @@ void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std:
     if (assets.bands > 0) std::printf("  SH lighting at %d bands: %s\n", assets.bands, assets.orderChoice.c_str());
 }
 
+// --quality presets: the scene's speed/accuracy knobs in one word. fast: the lowest SH order within
+// 2% of the brightest radiance and decimation 4; balanced: within 1/255 (invisible in 8 bits) and the
+// scene's decimation; reference: every baked band and full-resolution detection.
+void applyQuality(scene::SceneDesc& scene, const std::string& quality) {
+    if (quality == "fast") {
+        scene.lighting = {std::nullopt, 0.02};
+        scene.tracking.detector.decimate = 4.0f;
+    } else if (quality == "balanced") {
+        scene.lighting = {std::nullopt, 1.0 / 255.0};
+    } else {
+        scene.lighting = {};
+        scene.tracking.detector.decimate = 1.0f;
+    }
+}
+
+void applyOverrides(scene::SceneDesc& scene, const SceneOverrides& overrides, std::string& input) {
+    if (!overrides.calib.empty()) {
+        scene.camera.source = scene::CameraDesc::Source::File;
+        scene.camera.calibrationFile = overrides.calib;
+        scene.camera.calibration = track::readCalibration(overrides.calib);
+    }
+    if (overrides.quality) applyQuality(scene, *overrides.quality);
+    if (overrides.size) {
+        if (input.rfind("demo", 0) != 0) {
+            throw CLI::ValidationError("--size", "with --scene the input's frames set the size (--size only sizes the demo input)");
+        }
+        input = "demo:" + *overrides.size;
+    }
+    track::DetectorSettings& d = scene.tracking.detector;
+    if (overrides.family) d.family = *overrides.family;
+    if (overrides.decimate) d.decimate = *overrides.decimate;
+    if (overrides.sigma) d.sigma = *overrides.sigma;
+    if (overrides.refineEdges) d.refineEdges = *overrides.refineEdges;
+    if (overrides.sharpening) d.sharpening = *overrides.sharpening;
+    if (overrides.threads) d.threads = *overrides.threads;
+}
+
 }  // namespace
 
 int runScene(const SceneRunOptions& options) {
-    const scene::SceneDesc scene = scene::readScene(options.scene);
-    const std::string input = options.input.empty() ? scene.input : options.input;
+    scene::SceneDesc scene = scene::readScene(options.scene);
+    std::string input = options.input.empty() ? scene.input : options.input;
+    applyOverrides(scene, options.overrides, input);
     std::unique_ptr<track::CaptureSource> source = track::openCapture(input);
     const SceneAssets assets = loadSceneAssets(scene, source->frameSize());
     report(scene, assets, input);
@@ -75,6 +115,7 @@ int runScene(const SceneRunOptions& options) {
             captured.erase(timing.frameIndex);
         }
     };
+    const double playbackFps = options.paceFps > 0 ? options.paceFps : kFilePlaybackFps;
     uint32_t rendered = 0, lastSlot = 0;
     std::optional<std::chrono::steady_clock::time_point> firstCapture;
     while (rendered < options.frames) {
@@ -85,8 +126,12 @@ int runScene(const SceneRunOptions& options) {
             std::printf("input %s ended after %u frames\n", input.c_str(), rendered);
             break;
         }
+        // The smoothing filter's clock: a camera's capture times; a file's frame numbers at its
+        // playback rate, so that a file gives the same poses however fast this machine reads it.
         if (!firstCapture) firstCapture = camera->captureTime;
-        const double seconds = std::chrono::duration<double>(camera->captureTime - *firstCapture).count();
+        const double seconds = capture.source().live()
+                                   ? std::chrono::duration<double>(camera->captureTime - *firstCapture).count()
+                                   : static_cast<double>(camera->sequence) / playbackFps;
         const track::TrackResult tracked = tracker.track(camera->image, seconds);
         ++statusCounts[tracked.status];
         std::optional<glm::dmat4> view;

@@ -6,9 +6,23 @@
 #include "apps/common/cli.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace phantom::apps {
+
+// Command-line values that take precedence over the scene file's (docs/scene-format.md).
+struct SceneOverrides {
+    std::string calib;  // an OpenCV calibration file instead of the scene's camera
+    std::optional<std::string> quality;  // fast | balanced | reference
+    std::optional<std::string> size;     // WIDTHxHEIGHT of the demo input
+    std::optional<std::string> family;
+    std::optional<float> decimate;
+    std::optional<float> sigma;
+    std::optional<bool> refineEdges;
+    std::optional<double> sharpening;
+    std::optional<int> threads;
+};
 
 struct SceneRunOptions {
     DeviceOptions device;
@@ -20,6 +34,7 @@ struct SceneRunOptions {
     std::string out = "phantom-out";
     std::string stats;
     std::string dumpGraph;
+    SceneOverrides overrides;
 };
 
 int runScene(const SceneRunOptions& options);

@@ -137,8 +137,38 @@ TEST(PhantomHmdScene, VirtualContentOnlyWhereTheTruePoseProjectsIt) {
     EXPECT_EQ(stats["tracking"]["tracked"], 5);
     std::vector<std::string> names;
     for (const auto& pass : stats["passes"]) names.push_back(pass["name"]);
-    EXPECT_EQ(names, (std::vector<std::string>{"camera_upload", "camera_linearize", "camera_background", "receiver_shadow.0",
-                                               "phantom_depth", "sh_vertex_lighting.0", "output_encode", "readback"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"camera_upload", "camera_linearize", "camera_background", "phantom_depth",
+                                               "receiver_shadow.0", "sh_vertex_lighting.0", "output_encode", "readback"}));
+}
+
+// A real object in front hides the virtual one: a second phantom, the table raised 0.25 m above
+// the bunny (between it and the orbiting camera), leaves the camera image wherever it covers.
+TEST(PhantomHmdScene, APhantomInFrontHidesTheVirtualObject) {
+    const fs::path dir = freshDirectory("scene-occluded");
+    demoScene(dir, [](json& scene) {
+        json raised = scene["phantoms"][0];
+        raised["name"] = "shelf";
+        raised["position"] = {0, 0, 0.25};
+        scene["phantoms"].push_back(raised);
+    });
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --frames 5", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    // The shelf's corners (the table's square raised by 0.25 m), projected with the true pose.
+    const phantom::track::Pose pose = phantom::track::demoTruePose(4);
+    const phantom::track::Calibration k = phantom::track::demoCalibration({640, 480});
+    std::vector<cv::Point3d> corners;
+    for (double x : {-0.25, 0.25}) {
+        for (double y : {-0.25, 0.25}) corners.emplace_back(x, y, 0.25 + 0.0333);
+    }
+    cv::Vec3d rvec;
+    cv::Rodrigues(pose.rotation, rvec);
+    std::vector<cv::Point2d> projected;
+    cv::projectPoints(corners, rvec, pose.translation, cv::Mat(k.cameraMatrix), cv::noArray(), projected);
+    // Eroded by 4 px: the tracked, smoothed pose lags the true one by a pixel or two.
+    const cv::Mat covered = hullMask({projected.begin(), projected.end()}, -4);
+    const cv::Mat bunny = hullMask(projectedModel(dir / "probulator_bunny.obj", 4), 0);
+    ASSERT_GT(cv::countNonZero(covered & bunny), 1000) << "the shelf must cover the bunny's outline in this view";
+    EXPECT_LE(largestDifference(readOutput(dir / "phantom-out" / "frame.png"), demoFrame(4), covered), 1);
 }
 
 TEST(PhantomHmdScene, ALostTrackHidesVirtualContent) {
@@ -170,6 +200,24 @@ TEST(PhantomHmdScene, AnInputThatEndsStopsTheRun) {
     const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --input frames/f_%d.png --frames 10", dir);
     EXPECT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("ended after 2 frames"), std::string::npos) << run.output;
+}
+
+TEST(PhantomHmdScene, CommandLineOverridesTheScene) {
+    const fs::path dir = freshDirectory("scene-overrides");
+    demoScene(dir);
+    auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --frames 2 --quality fast --size 320x240", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("input demo:320x240, 320x240"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("error_target 0.02"), std::string::npos) << run.output;
+    run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --frames 2 --quality reference", dir);
+    EXPECT_NE(run.output.find("the baked order"), std::string::npos) << run.output;
+    run = runProgram(PHANTOM_HMD_PATH, "--scene scene.json --input " + (kData / "calib" / "left01.jpg").string() + " --size 320x240", dir);
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --scene scene.json --frames 1 --calib " +
+                                           (kData / "calib" / "left_intrinsics.yml").string(), dir);
+    EXPECT_NE(run.output.find("fx 535.92"), std::string::npos) << run.output;
+    run = runProgram(PHANTOM_HMD_PATH, "--input demo", dir);
+    EXPECT_EQ(run.exitCode, 2) << "--input needs --scene: " << run.output;
 }
 
 TEST(PhantomHmdScene, BadScenesAndInputsNameTheProblem) {

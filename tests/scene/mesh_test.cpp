@@ -1,11 +1,14 @@
-// Meshes from files against the published facts of ../shared/data/MANIFEST.md: vertex and
-// triangle counts after welding, and the open and non-manifold edges of each real model.
+// Meshes from files against the published facts of ../shared/data/MANIFEST.md (vertex and
+// triangle counts after welding, and the open and non-manifold edges of each real model), and a
+// glTF written by hand from the specification.
 #include "engine/scene/mesh_topology.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -95,6 +98,58 @@ TEST(MeshTopology, AClosedTetrahedronHasSixEdgesEachWithTwoTriangles) {
     for (size_t v = 0; v < ts.size(); ++v) {
         const glm::vec3 n = mesh.normals[v];
         EXPECT_NEAR(ts[v].x * n.x + ts[v].y * n.y + ts[v].z * n.z, 0.0f, 1e-6f);
+    }
+}
+
+}  // namespace
+}  // namespace phantom::scene
+
+namespace phantom::scene {
+namespace {
+
+std::string base64(const std::vector<uint8_t>& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        const uint32_t n = (uint32_t{bytes[i]} << 16) | (i + 1 < bytes.size() ? uint32_t{bytes[i + 1]} << 8 : 0u) |
+                           (i + 2 < bytes.size() ? bytes[i + 2] : 0u);
+        out += digits[(n >> 18) & 63];
+        out += digits[(n >> 12) & 63];
+        out += i + 1 < bytes.size() ? digits[(n >> 6) & 63] : '=';
+        out += i + 2 < bytes.size() ? digits[n & 63] : '=';
+    }
+    return out;
+}
+
+// A glTF 2.0 file written here by hand from the specification (a square of two indexed triangles in
+// an embedded buffer), read through the importer: its four corners and two triangles come back.
+TEST(MeshFormats, GltfSquareReadsBackItsCornersAndTriangles) {
+    const std::vector<float> corners = {0, 0, 0, 2, 0, 0, 2, 1, 0, 0, 1, 0};
+    const std::vector<uint16_t> indices = {0, 1, 2, 0, 2, 3};
+    std::vector<uint8_t> bytes(corners.size() * 4 + indices.size() * 2);
+    std::memcpy(bytes.data(), corners.data(), corners.size() * 4);
+    std::memcpy(bytes.data() + corners.size() * 4, indices.data(), indices.size() * 2);
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / "phantom_square.gltf";
+    std::ofstream(path) << R"({"asset": {"version": "2.0"},
+      "buffers": [{"byteLength": )" << bytes.size() << R"(, "uri": "data:application/octet-stream;base64,)" << base64(bytes) << R"("}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [2, 1, 0]},
+                    {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+      "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})";
+    const Mesh mesh = loadMesh(path);
+    std::filesystem::remove(path);
+    ASSERT_EQ(mesh.positions.size(), 4u);
+    EXPECT_EQ(mesh.triangleCount(), 2u);
+    float area = 0;
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const glm::vec3 a = mesh.positions[mesh.indices[3 * t]], b = mesh.positions[mesh.indices[3 * t + 1]],
+                        c = mesh.positions[mesh.indices[3 * t + 2]];
+        area += 0.5f * glm::length(glm::cross(b - a, c - a));
+    }
+    EXPECT_FLOAT_EQ(area, 2.0f);
+    for (const glm::vec3& p : mesh.positions) {
+        EXPECT_TRUE((p.x == 0 || p.x == 2) && (p.y == 0 || p.y == 1) && p.z == 0) << p.x << " " << p.y << " " << p.z;
     }
 }
 
