@@ -3,6 +3,7 @@
 // real tag image in tests/data, and tracking loss on frames without a tag.
 #include "engine/track/tracker.h"
 
+#include "engine/track/capture_thread.h"
 #include "engine/track/demo_camera.h"
 #include "engine/track/synthetic_tag.h"
 
@@ -70,6 +71,26 @@ TEST(Tracker, RecoversTheDemoPoseWithTheDefaultDetectorSettings) {
     EXPECT_EQ(run.tracked, 12);
     EXPECT_LT(run.worstDegrees, 0.5);
     EXPECT_LT(run.worstRelative, 0.01);
+}
+
+TEST(Tracker, TracksTheDemoCameraThroughTheCaptureThread) {
+    // The runtime's path: demo source -> capture thread -> tracker, frame after frame. At 320x240
+    // the tag is about 75 px across, below the ~100 px where 0.5 degrees holds (pose_test's size
+    // sweep): 1 degree here.
+    const cv::Size size(320, 240);
+    CaptureThread capture(openCapture("demo:320x240"));
+    Tracker tracker(TrackerSettings{}, MarkerMap::singleTag(kDemoTagId, kDemoTagSize), demoCalibration(size));
+    for (uint64_t expected = 0; expected < 8; ++expected) {
+        const std::optional<CapturedFrame> frame = capture.waitLatest(std::chrono::seconds(10));
+        ASSERT_TRUE(frame.has_value());
+        EXPECT_EQ(frame->sequence, expected);
+        const TrackResult result = tracker.track(frame->image, static_cast<double>(frame->sequence) / kDemoFps);
+        ASSERT_EQ(result.status, TrackingStatus::Tracked) << expected;
+        const Pose truth = demoTruePose(frame->sequence);
+        EXPECT_LT(rotationAngle(result.cameraFromWorld->rotation, truth.rotation) * 180 / std::numbers::pi, 1.0) << expected;
+        EXPECT_LT(cv::norm(result.cameraFromWorld->translation - truth.translation) / cv::norm(truth.translation), 0.01) << expected;
+    }
+    EXPECT_EQ(capture.dropped(), 0u);
 }
 
 TEST(Tracker, HoldsThenLosesThePoseWhenTheTagDisappears) {
