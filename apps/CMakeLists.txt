@@ -33,6 +33,7 @@ add_executable(phantom-conformance
   phantom-conformance/case_sh_vertex_lighting.cpp
   phantom-conformance/case_shadow_bad_geometry.cpp
   phantom-conformance/case_shadow_box_zpass.cpp
+  phantom-conformance/case_shadow_bunny_holes_to_light.cpp
   phantom-conformance/case_shadow_camera_in_volume.cpp
   phantom-conformance/case_shadow_directional.cpp
   phantom-conformance/case_shadow_light_near_occluder.cpp

@@ -36,6 +36,7 @@ std::vector<ConformanceCase> virtualLightCases() {
         {"shadow_light_near_occluder", runShadowLightNearOccluder, false},
         {"shadow_occluder_behind_near_plane", runShadowOccluderBehindNearPlane, false},
         {"shadow_open_bunny", runShadowOpenBunny, false},
+        {"shadow_open_bunny_holes_to_light", runShadowBunnyHolesToLight, false},
         {"shadow_two_lights", runShadowTwoLights, false},
         {"shadow_light_range_scissor", runShadowLightScissor, false},
         {"shadow_bad_geometry", runShadowBadGeometry, false},

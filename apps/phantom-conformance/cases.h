@@ -26,6 +26,7 @@ CaseResult runShadowDirectionalLight(vk::Context& context);
 CaseResult runShadowLightNearOccluder(vk::Context& context);
 CaseResult runShadowOccluderBehindNearPlane(vk::Context& context);
 CaseResult runShadowOpenBunny(vk::Context& context);
+CaseResult runShadowBunnyHolesToLight(vk::Context& context);
 CaseResult runShadowTwoLights(vk::Context& context);
 CaseResult runShadowLightScissor(vk::Context& context);
 CaseResult runShadowBadGeometry(vk::Context& context);
