@@ -65,7 +65,8 @@ public:
     explicit ShadowSilhouettePass(const vk::Context& context);
 
     // `occluderBuffer`: the occluder's buffer imported into `graph` (usage storage); `occluder` is
-    // read while frames are recorded, so it must outlive the graph. Caps are written only for z-fail. Throws std::invalid_argument for a non-finite light.
+    // read while frames are recorded, so it must outlive the graph. Caps are written only for
+    // z-fail. Throws std::invalid_argument for a non-finite light.
     // The volume buffer holds the worst case, or as many vertices as one storage buffer binding may
     // (maxStorageBufferRange) when that is less; geometry past it is dropped, never written out of
     // bounds (a real silhouette is far smaller than the worst case).
