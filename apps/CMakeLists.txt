@@ -6,6 +6,7 @@ target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk phantom_
 
 add_library(phantom_hmd_lib STATIC
   phantom-hmd/demo_frame.cpp
+  phantom-hmd/output_slots.cpp
   phantom-hmd/run_stats.cpp)
 target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json)
 

@@ -10,10 +10,6 @@ namespace phantom::apps {
 
 using namespace phantom::graph;
 
-namespace {
-constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
-}
-
 void generateCameraFrame(uint64_t frameIndex, uint32_t width, uint32_t height, uint8_t* rgba) {
     const uint32_t bar = static_cast<uint32_t>((frameIndex * 7) % std::max(width, 1u));
     for (uint32_t y = 0; y < height; ++y) {
@@ -36,39 +32,14 @@ DemoFrame::DemoFrame(vk::Context& context, const DemoSize& size, uint32_t frames
       spin_(context),
       composite_(context, kOutputFormat, size.views > 1 ? (1u << size.views) - 1 : 0),
       camera_(context, size.width, size.height, framesInFlight),
-      cameraFrame_(size_t{size.width} * size.height * 4) {
-    const VkDeviceSize frameBytes = VkDeviceSize{size.width} * size.height * 4;
-    for (uint32_t i = 0; i < framesInFlight; ++i) {
-        const std::string suffix = "#" + std::to_string(i);
-        SlotResources slot;
-        vk::ImageInfo output{kOutputFormat, size.width, size.height, size.views, 1,
-                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, {}};
-        slot.output = vk::Image(context, output, "output" + suffix);
-        slot.readback = vk::Buffer(
-            context, {frameBytes * size.views, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}},
-            "readback" + suffix);
-        slots_.push_back(std::move(slot));
-    }
-}
+      cameraFrame_(size_t{size.width} * size.height * 4),
+      outputs_(context, size.width, size.height, size.views, framesInFlight) {}
 
 GraphDecl DemoFrame::buildGraph() {
     GraphBuilder graph(size_.views);
-    // Every import is owned by one frame slot; the slot is reused only after the host saw its last
-    // frame complete. The initial states chain each frame after the same slot's previous one.
-    ImportDesc output;
-    output.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    output.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
-    ImportDesc readback;
-    readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    readback.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    readback.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-
     ResourceRef stagingRef = camera_.import(graph);
-    ResourceRef outputRef =
-        graph.importImage("output", {kOutputFormat, size_.width, size_.height, 1, size_.views > 1}, output);
-    ResourceRef readbackRef = graph.importBuffer("readback", slots_[0].readback.size(), readback);
-    outputId_ = outputRef.id;
-    readbackId_ = readbackRef.id;
+    ResourceRef outputRef = outputs_.importOutput(graph);
+    ResourceRef readbackRef = outputs_.importReadback(graph);
 
     ResourceRef encoded = passes::addCameraUpload(graph, stagingRef, size_.width, size_.height);
     ResourceRef linear = linearize_.add(graph, encoded, size_.width, size_.height);
@@ -80,18 +51,16 @@ GraphDecl DemoFrame::buildGraph() {
 }
 
 std::chrono::steady_clock::time_point DemoFrame::prepare(Executor& executor, uint32_t slot, uint64_t frameIndex) {
-    SlotResources& resources = slots_[slot];
     generateCameraFrame(frameIndex, size_.width, size_.height, cameraFrame_.data());
     const auto captured = std::chrono::steady_clock::now();
     camera_.write(slot, cameraFrame_.data(), size_t{size_.width} * 4, passes::PixelLayout::RGBA8);
     camera_.bind(executor, slot);
-    executor.bindImage(outputId_, {resources.output.handle(), resources.output.view(), resources.output.info()});
-    executor.bindBuffer(readbackId_, resources.readback.handle());
+    outputs_.bind(executor, slot);
     return captured;
 }
 
 const uint8_t* DemoFrame::readback(uint32_t slot) const {
-    return static_cast<const uint8_t*>(slots_[slot].readback.mapped());
+    return outputs_.readback(slot);
 }
 
 }  // namespace phantom::apps

@@ -3,6 +3,7 @@
 // on the graphics lane, readback), frame after frame, with its capture time stamped.
 #pragma once
 
+#include "apps/phantom-hmd/output_slots.h"
 #include "engine/graph/execute.h"
 #include "engine/vk/resources.h"
 #include "passes/camera_linearize.h"
@@ -38,10 +39,6 @@ public:
     const DemoSize& size() const { return size_; }
 
 private:
-    struct SlotResources {
-        vk::Image output;
-        vk::Buffer readback;
-    };
     vk::Context& context_;
     DemoSize size_;
     passes::CameraLinearizePass linearize_;
@@ -49,8 +46,7 @@ private:
     passes::CompositePass composite_;
     passes::CameraStagingRing camera_;
     std::vector<uint8_t> cameraFrame_;
-    std::vector<SlotResources> slots_;
-    uint32_t outputId_ = 0, readbackId_ = 0;
+    OutputSlots outputs_;
 };
 
 }  // namespace phantom::apps

@@ -6,7 +6,6 @@
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_run.h"
 #include "engine/track/tag_detector.h"
-#include "engine/graph/dump.h"
 #include "engine/io/atomic_file.h"
 
 #include <cstdio>
@@ -64,13 +63,6 @@ apps::DemoSize parseSize(const std::string& text, bool stereo) {
             stereo ? 2u : 1u};
 }
 
-void writeGraphDump(const std::filesystem::path& path, const graph::Executor& executor) {
-    const bool dot = path.extension() == ".dot" || path.extension() == ".gv";
-    io::writeFileAtomically(path, dot ? graph::dumpDot(executor.graph(), executor.compiled())
-                                        : graph::dumpText(executor.graph(), executor.compiled()));
-    std::printf("graph written to %s\n", path.c_str());
-}
-
 void writeOutputImages(const std::filesystem::path& directory, const apps::DemoSize& size, const uint8_t* pixels) {
     std::filesystem::create_directories(directory);
     const size_t viewBytes = static_cast<size_t>(size.width) * size.height * 4;
@@ -92,7 +84,7 @@ int run(const Options& options, const apps::DemoSize& size) {
     apps::DemoFrame demo(context, size, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
     executor.setGraph(demo.buildGraph());
-    if (!options.dumpGraph.empty()) writeGraphDump(options.dumpGraph, executor);
+    if (!options.dumpGraph.empty()) apps::writeGraphDump(options.dumpGraph, executor);
 
     apps::RunStats stats;
     std::map<uint64_t, std::chrono::steady_clock::time_point> captured;

@@ -13,7 +13,6 @@ using namespace phantom::graph;
 
 namespace {
 
-constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
 constexpr VkFormat kLinearFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
@@ -49,7 +48,8 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
       encode_(context, kOutputFormat, 0, "output_encode"),
       phantomDepth_(context, kDepthFormat),
       receiverShadow_(context, kLinearFormat, kDepthFormat),
-      shLighting_(context, kLinearFormat, kDepthFormat) {
+      shLighting_(context, kLinearFormat, kDepthFormat),
+      outputs_(context, width_, height_, 1, framesInFlight) {
     for (const ScenePhantom& phantom : assets.phantoms) {
         phantoms_.push_back(upload(phantom.mesh, phantom.worldFromModel, "phantom." + phantom.name));
     }
@@ -74,18 +74,6 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
                                   name + ".lighting");
         gpu.bakedBands = receiver.bake.header.order;
         receivers_.push_back(std::move(gpu));
-    }
-    const VkDeviceSize frameBytes = VkDeviceSize{width_} * height_ * 4;
-    for (uint32_t i = 0; i < framesInFlight; ++i) {
-        const std::string suffix = "#" + std::to_string(i);
-        Slot slot;
-        slot.output = vk::Image(context,
-                                {kOutputFormat, width_, height_, 1, 1,
-                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, {}},
-                                "output" + suffix);
-        slot.readback =
-            vk::Buffer(context, {frameBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}}, "readback" + suffix);
-        slots_.push_back(std::move(slot));
     }
 }
 
@@ -122,17 +110,8 @@ ResourceRef SceneFrame::importStatic(GraphBuilder& graph, const std::string& nam
 GraphDecl SceneFrame::buildGraph() {
     GraphBuilder graph;
     staticImports_.clear();
-    ImportDesc output;
-    output.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    output.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
-    ImportDesc readback;
-    readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    readback.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    readback.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-    const ResourceRef outputRef = graph.importImage("output", {kOutputFormat, width_, height_, 1, false}, output);
-    const ResourceRef readbackRef = graph.importBuffer("readback", slots_[0].readback.size(), readback);
-    outputId_ = outputRef.id;
-    readbackId_ = readbackRef.id;
+    const ResourceRef outputRef = outputs_.importOutput(graph);
+    const ResourceRef readbackRef = outputs_.importReadback(graph);
 
     const ResourceRef encoded = passes::addCameraUpload(graph, ring_.import(graph), width_, height_);
     const ResourceRef linear = undistort_ ? undistort_->add(graph, encoded) : linearize_.add(graph, encoded, width_, height_);
@@ -195,13 +174,11 @@ void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, 
     ring_.bind(executor, slot);
     viewFromWorld_ = viewFromWorld ? std::optional<glm::mat4>(glm::mat4(*viewFromWorld)) : std::nullopt;
     for (const StaticImport& import : staticImports_) executor.bindBuffer(import.id, import.buffer);
-    const Slot& resources = slots_[slot];
-    executor.bindImage(outputId_, {resources.output.handle(), resources.output.view(), resources.output.info()});
-    executor.bindBuffer(readbackId_, resources.readback.handle());
+    outputs_.bind(executor, slot);
 }
 
 const uint8_t* SceneFrame::readback(uint32_t slot) const {
-    return static_cast<const uint8_t*>(slots_[slot].readback.mapped());
+    return outputs_.readback(slot);
 }
 
 }  // namespace phantom::apps

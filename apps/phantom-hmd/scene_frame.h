@@ -5,6 +5,7 @@
 // The camera pose of the frame is set before it is submitted: the graph never changes with it.
 #pragma once
 
+#include "apps/phantom-hmd/output_slots.h"
 #include "apps/phantom-hmd/scene_assets.h"
 #include "engine/graph/execute.h"
 #include "engine/vk/resources.h"
@@ -59,10 +60,6 @@ private:
         vk::Buffer lighting;
         uint32_t bakedBands = 0;
     };
-    struct Slot {
-        vk::Image output;
-        vk::Buffer readback;
-    };
     // Each resource the graph imports, with the buffer bound to it every frame.
     struct StaticImport {
         uint32_t id = 0;
@@ -91,9 +88,8 @@ private:
     std::vector<GpuMesh> phantoms_;
     std::vector<GpuObject> objects_;
     std::vector<GpuReceiver> receivers_;
-    std::vector<Slot> slots_;
+    OutputSlots outputs_;
     std::vector<StaticImport> staticImports_;
-    uint32_t outputId_ = 0, readbackId_ = 0;
 };
 
 }  // namespace phantom::apps

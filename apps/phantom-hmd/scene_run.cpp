@@ -3,7 +3,6 @@
 #include "apps/common/png.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_frame.h"
-#include "engine/graph/dump.h"
 #include "engine/io/atomic_file.h"
 #include "engine/scene/mesh_topology.h"
 #include "engine/track/camera_projection.h"
@@ -97,12 +96,7 @@ int runScene(const SceneRunOptions& options) {
     SceneFrame frame(context, assets, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
     executor.setGraph(frame.buildGraph());
-    if (!options.dumpGraph.empty()) {
-        const std::filesystem::path path = options.dumpGraph;
-        const bool dot = path.extension() == ".dot" || path.extension() == ".gv";
-        io::writeFileAtomically(path, dot ? graph::dumpDot(executor.graph(), executor.compiled())
-                                          : graph::dumpText(executor.graph(), executor.compiled()));
-    }
+    if (!options.dumpGraph.empty()) writeGraphDump(options.dumpGraph, executor);
 
     track::Tracker tracker(assets.tracker, track::MarkerMap(assets.markers), assets.calibration);
     track::CaptureThread capture(std::move(source), {options.paceFps});
