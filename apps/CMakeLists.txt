@@ -25,6 +25,11 @@ add_executable(phantom-conformance
   phantom-conformance/case_aliasing.cpp
   phantom-conformance/case_async_vertex.cpp
   phantom-conformance/case_camera_undistort.cpp
+  phantom-conformance/case_fire_bad_input.cpp
+  phantom-conformance/case_fire_groups.cpp
+  phantom-conformance/case_fire_k_groups.cpp
+  phantom-conformance/case_fire_particles.cpp
+  phantom-conformance/case_fire_same_seed.cpp
   phantom-conformance/case_frames_in_flight.cpp
   phantom-conformance/case_list.cpp
   phantom-conformance/case_passes.cpp
@@ -45,6 +50,7 @@ add_executable(phantom-conformance
   phantom-conformance/case_triangle_coverage.cpp
   phantom-conformance/case_two_sided_stencil.cpp
   phantom-conformance/case_validation_catches.cpp
+  phantom-conformance/fire_scene.cpp
   phantom-conformance/main.cpp
   phantom-conformance/reference_raster.cpp
   phantom-conformance/run_one_frame.cpp

@@ -20,3 +20,6 @@ target_compile_definitions(phantom_sh_study PRIVATE PHANTOM_BENCH_DATA="${PROJEC
 
 add_executable(phantom_shadow_volume_bench shadow_volume_bench.cpp)
 target_link_libraries(phantom_shadow_volume_bench PRIVATE phantom_passes phantom_scene phantom_track)
+
+add_executable(phantom_fire_bench fire_bench.cpp)
+target_link_libraries(phantom_fire_bench PRIVATE phantom_passes phantom_reference)

@@ -46,6 +46,7 @@ if(NOT PHANTOM_CORE_ONLY)
 
   # CPU references of what the passes compute (tests and accuracy figures).
   add_library(phantom_reference STATIC
+    reference/fire_reference.cpp
     reference/irradiance_reference.cpp
     reference/shadow_reference.cpp
     reference/transfer_reference.cpp)

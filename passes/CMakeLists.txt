@@ -5,8 +5,11 @@ add_library(phantom_passes STATIC
   camera_undistort.cpp
   camera_upload.cpp
   composite.cpp
+  fire_groups.cpp
+  fire_particles.cpp
   fullscreen_image.cpp
   phantom_depth.cpp
+  plane_irradiance.cpp
   readback.cpp
   receiver_shadow.cpp
   sh_projection.cpp

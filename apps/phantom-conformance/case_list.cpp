@@ -28,6 +28,16 @@ std::vector<ConformanceCase> realWorldCases() {
     };
 }
 
+std::vector<ConformanceCase> fireCases() {
+    return {
+        {"fire_particles_match_cpu", runFireParticlesMatchCpu, false},
+        {"fire_groups_keep_total_intensity", runFireGroupsKeepTotalIntensity, false},
+        {"fire_k_groups_against_all_particles", runFireKGroupsAgainstAllParticles, false},
+        {"fire_same_seed_same_image", runFireSameSeedSameImage, false},
+        {"fire_bad_input", runFireBadInput, false},
+    };
+}
+
 std::vector<ConformanceCase> virtualLightCases() {
     return {
         {"shadow_box_point_light_zpass", runShadowBoxPointLightZPass, false},

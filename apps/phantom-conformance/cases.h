@@ -31,6 +31,12 @@ CaseResult runShadowTwoLights(vk::Context& context);
 CaseResult runShadowLightScissor(vk::Context& context);
 CaseResult runShadowBadGeometry(vk::Context& context);
 
+CaseResult runFireParticlesMatchCpu(vk::Context& context);
+CaseResult runFireGroupsKeepTotalIntensity(vk::Context& context);
+CaseResult runFireKGroupsAgainstAllParticles(vk::Context& context);
+CaseResult runFireSameSeedSameImage(vk::Context& context);
+CaseResult runFireBadInput(vk::Context& context);
+
 CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context);
 CaseResult runPhantomQuadsCoverDuckietownTags(vk::Context& context);
 

@@ -30,6 +30,7 @@ std::vector<ConformanceCase> foundationCases();
 std::vector<ConformanceCase> environmentLightingCases();
 std::vector<ConformanceCase> virtualLightCases();
 std::vector<ConformanceCase> realWorldCases();
+std::vector<ConformanceCase> fireCases();
 
 // Where cases find their data (meshes, probes): --data, by default the source tree's tests/data.
 const std::filesystem::path& caseDataDirectory();

@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
         for (auto& c : conformance::environmentLightingCases()) cases.push_back(std::move(c));
         for (auto& c : conformance::virtualLightCases()) cases.push_back(std::move(c));
         for (auto& c : conformance::realWorldCases()) cases.push_back(std::move(c));
+        for (auto& c : conformance::fireCases()) cases.push_back(std::move(c));
         if (list) {
             for (const auto& c : cases) std::printf("%s\n", c.name.c_str());
             return 0;
