@@ -31,9 +31,15 @@ add_executable(phantom-conformance
   phantom-conformance/case_fire_particles.cpp
   phantom-conformance/case_fire_same_seed.cpp
   phantom-conformance/case_frames_in_flight.cpp
+  phantom-conformance/case_light_budget_unshadowed.cpp
+  phantom-conformance/case_light_phantom_brighten.cpp
+  phantom-conformance/case_light_phantom_darken_f005.cpp
+  phantom-conformance/case_light_phantom_darken_f1.cpp
+  phantom-conformance/case_lighting_bad_input.cpp
   phantom-conformance/case_list.cpp
   phantom-conformance/case_passes.cpp
   phantom-conformance/case_phantom_quads.cpp
+  phantom-conformance/case_phantom_shadow_on_object.cpp
   phantom-conformance/case_receiver_shadow.cpp
   phantom-conformance/case_sh_projection.cpp
   phantom-conformance/case_sh_vertex_lighting.cpp
@@ -48,9 +54,12 @@ add_executable(phantom-conformance
   phantom-conformance/case_shadow_open_bunny.cpp
   phantom-conformance/case_shadow_two_lights.cpp
   phantom-conformance/case_triangle_coverage.cpp
+  phantom-conformance/case_two_lights_additive.cpp
   phantom-conformance/case_two_sided_stencil.cpp
   phantom-conformance/case_validation_catches.cpp
+  phantom-conformance/case_virtual_on_virtual_shadow.cpp
   phantom-conformance/fire_scene.cpp
+  phantom-conformance/lighting_scene.cpp
   phantom-conformance/main.cpp
   phantom-conformance/reference_raster.cpp
   phantom-conformance/run_one_frame.cpp

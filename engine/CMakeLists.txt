@@ -48,6 +48,7 @@ if(NOT PHANTOM_CORE_ONLY)
   add_library(phantom_reference STATIC
     reference/fire_reference.cpp
     reference/irradiance_reference.cpp
+    reference/light_reference.cpp
     reference/shadow_reference.cpp
     reference/transfer_reference.cpp)
   target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene PRIVATE phantom_bake embree)

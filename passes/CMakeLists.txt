@@ -8,9 +8,13 @@ add_library(phantom_passes STATIC
   fire_groups.cpp
   fire_particles.cpp
   fullscreen_image.cpp
+  lit_object.cpp
+  mixed_reality_lighting.cpp
   phantom_depth.cpp
+  phantom_light.cpp
   plane_irradiance.cpp
   readback.cpp
+  real_composite.cpp
   receiver_shadow.cpp
   sh_projection.cpp
   sh_vertex_lighting.cpp

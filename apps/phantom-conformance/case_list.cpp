@@ -53,4 +53,17 @@ std::vector<ConformanceCase> virtualLightCases() {
     };
 }
 
+std::vector<ConformanceCase> virtualLightingCases() {
+    return {
+        {"light_on_phantom_plane_brighten", runLightOnPhantomPlaneBrighten, false},
+        {"light_on_phantom_plane_darken_F005", runLightOnPhantomPlaneDarkenF005, false},
+        {"light_on_phantom_plane_darken_F1", runLightOnPhantomPlaneDarkenF1, false},
+        {"phantom_shadow_on_virtual_object", runPhantomShadowOnVirtualObject, false},
+        {"virtual_on_virtual_shadow", runVirtualOnVirtualShadow, false},
+        {"two_lights_additive", runTwoLightsAdditive, false},
+        {"lighting_bad_input", runLightingBadInput, false},
+        {"light_budget_unshadowed", runLightBudgetUnshadowed, false},
+    };
+}
+
 }  // namespace phantom::conformance

@@ -37,6 +37,15 @@ CaseResult runFireKGroupsAgainstAllParticles(vk::Context& context);
 CaseResult runFireSameSeedSameImage(vk::Context& context);
 CaseResult runFireBadInput(vk::Context& context);
 
+CaseResult runLightOnPhantomPlaneBrighten(vk::Context& context);
+CaseResult runLightOnPhantomPlaneDarkenF005(vk::Context& context);
+CaseResult runLightOnPhantomPlaneDarkenF1(vk::Context& context);
+CaseResult runPhantomShadowOnVirtualObject(vk::Context& context);
+CaseResult runVirtualOnVirtualShadow(vk::Context& context);
+CaseResult runTwoLightsAdditive(vk::Context& context);
+CaseResult runLightingBadInput(vk::Context& context);
+CaseResult runLightBudgetUnshadowed(vk::Context& context);
+
 CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context);
 CaseResult runPhantomQuadsCoverDuckietownTags(vk::Context& context);
 

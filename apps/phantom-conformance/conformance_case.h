@@ -29,6 +29,7 @@ struct ConformanceCase {
 std::vector<ConformanceCase> foundationCases();
 std::vector<ConformanceCase> environmentLightingCases();
 std::vector<ConformanceCase> virtualLightCases();
+std::vector<ConformanceCase> virtualLightingCases();
 std::vector<ConformanceCase> realWorldCases();
 std::vector<ConformanceCase> fireCases();
 

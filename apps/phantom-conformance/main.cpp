@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
         std::vector<conformance::ConformanceCase> cases = conformance::foundationCases();
         for (auto& c : conformance::environmentLightingCases()) cases.push_back(std::move(c));
         for (auto& c : conformance::virtualLightCases()) cases.push_back(std::move(c));
+        for (auto& c : conformance::virtualLightingCases()) cases.push_back(std::move(c));
         for (auto& c : conformance::realWorldCases()) cases.push_back(std::move(c));
         for (auto& c : conformance::fireCases()) cases.push_back(std::move(c));
         if (list) {

@@ -26,15 +26,6 @@ struct Push {  // positions.vert's block
     glm::vec4 color;
 };
 
-VkFormat depthStencilFormat(const vk::Context& context) {
-    for (VkFormat format : {VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT}) {
-        VkFormatProperties props;
-        vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
-        if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return format;
-    }
-    throw std::runtime_error("no depth-stencil format on this device");
-}
-
 glm::dmat4 cameraFromWorld(const ShadowCamera& camera) {
     const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
     const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, -1, 0), forward));
@@ -49,13 +40,6 @@ glm::dmat4 cameraFromWorld(const ShadowCamera& camera) {
     return m;
 }
 
-glm::mat4 clipFromWorld(const ShadowCamera& camera) {
-    const double c[2] = {(camera.width - 1) / 2.0, (camera.height - 1) / 2.0};
-    const cv::Matx33d k(camera.focal, 0, c[0], 0, camera.focal, c[1], 0, 0, 1);
-    const glm::dmat4 projection = track::projectionFromIntrinsics(k, int(camera.width), int(camera.height), camera.nearPlane);
-    return glm::mat4(projection * cameraFromWorld(camera));
-}
-
 passes::WorldBounds bounds(const scene::Mesh& mesh) {
     passes::WorldBounds box{glm::dvec3(mesh.positions[0]), glm::dvec3(mesh.positions[0])};
     for (const glm::vec3& p : mesh.positions) {
@@ -66,6 +50,22 @@ passes::WorldBounds bounds(const scene::Mesh& mesh) {
 }
 
 }  // namespace
+
+VkFormat depthStencilFormat(const vk::Context& context) {
+    for (VkFormat format : {VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT}) {
+        VkFormatProperties props;
+        vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
+        if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return format;
+    }
+    throw std::runtime_error("no depth-stencil format on this device");
+}
+
+glm::mat4 clipFromWorld(const ShadowCamera& camera) {
+    const double c[2] = {(camera.width - 1) / 2.0, (camera.height - 1) / 2.0};
+    const cv::Matx33d k(camera.focal, 0, c[0], 0, camera.focal, c[1], 0, 0, 1);
+    const glm::dmat4 projection = track::projectionFromIntrinsics(k, int(camera.width), int(camera.height), camera.nearPlane);
+    return glm::mat4(projection * cameraFromWorld(camera));
+}
 
 scene::Mesh floorMesh(float halfExtent) {
     scene::Mesh mesh;
@@ -223,6 +223,7 @@ MaskComparison compareWithReference(const ShadowScene& scene, size_t light, cons
     const reference::ReferenceShadowMask expected = reference::referenceShadowMask(meshes, pinhole, referenceLight);
     const std::vector<uint8_t> edge = reference::shadowEdgePixels(expected);
     MaskComparison result;
+    { FILE* f = fopen("/tmp/h3_dump.ppm", "wb"); fprintf(f, "P6 %u %u 255\n", view.width, view.height); for (size_t i = 0; i < expected.state.size(); ++i) { unsigned char px[3] = {mask[i], (unsigned char)(expected.state[i]==reference::PixelState::Lit?255:expected.state[i]==reference::PixelState::Shadowed?0:128), (unsigned char)(expected.hitMesh[i]*255)}; fwrite(px,1,3,f);} fclose(f); } // H3TEMP
     for (size_t i = 0; i < expected.state.size(); ++i) {
         if (expected.state[i] == reference::PixelState::NoSurface) continue;
         const auto x = static_cast<int64_t>(i % view.width), y = static_cast<int64_t>(i / view.width);

@@ -33,6 +33,10 @@ scene::Mesh floorMesh(float halfExtent);
 scene::Mesh boxMesh(const glm::vec3& lo, const glm::vec3& hi);  // closed, wound outwards
 
 passes::ShadowView shadowView(const ShadowCamera& camera);
+// The camera's projection (infinite far plane) times its view matrix.
+glm::mat4 clipFromWorld(const ShadowCamera& camera);
+// The first depth-stencil format the device renders to; throws std::runtime_error when none.
+VkFormat depthStencilFormat(const vk::Context& context);
 
 struct ShadowMaskRun {
     std::vector<std::vector<uint8_t>> masks;  // per light, row-major, 255 lit and 0 in shadow

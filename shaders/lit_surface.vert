@@ -1,0 +1,29 @@
+#version 460
+// Phantoms and virtual objects drawn for lighting: world position and world normal per vertex,
+// interpolated for the fragment. Every pass that depth-tests equal-or-less against an earlier pass
+// of these meshes uses this shader with the same clip-from-model matrix and vertices, so the
+// depths match exactly. (No `invariant gl_Position`: glslang puts the decoration on a block member,
+// which SPIR-V validation flags.)
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+
+layout(push_constant) uniform Push {
+    mat4 clipFromModel;
+    vec4 worldFromModelRows[3];
+    vec4 material;  // ambient draw: rgb = albedo x ambient, w = -1; light draw: rgb = albedo, w = light index
+} push;
+
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec3 worldNormal;
+
+void main() {
+    const vec4 model = vec4(position, 1.0);
+    worldPosition = vec3(dot(push.worldFromModelRows[0], model), dot(push.worldFromModelRows[1], model),
+                         dot(push.worldFromModelRows[2], model));
+    // mat3 of the rows is the transpose of the linear part; its inverse is the normal matrix (the
+    // inverse transpose), right for non-uniform scale too.
+    const mat3 transposed = mat3(push.worldFromModelRows[0].xyz, push.worldFromModelRows[1].xyz,
+                                 push.worldFromModelRows[2].xyz);
+    worldNormal = inverse(transposed) * normal;
+    gl_Position = push.clipFromModel * model;
+}
