@@ -223,7 +223,6 @@ MaskComparison compareWithReference(const ShadowScene& scene, size_t light, cons
     const reference::ReferenceShadowMask expected = reference::referenceShadowMask(meshes, pinhole, referenceLight);
     const std::vector<uint8_t> edge = reference::shadowEdgePixels(expected);
     MaskComparison result;
-    { FILE* f = fopen("/tmp/h3_dump.ppm", "wb"); fprintf(f, "P6 %u %u 255\n", view.width, view.height); for (size_t i = 0; i < expected.state.size(); ++i) { unsigned char px[3] = {mask[i], (unsigned char)(expected.state[i]==reference::PixelState::Lit?255:expected.state[i]==reference::PixelState::Shadowed?0:128), (unsigned char)(expected.hitMesh[i]*255)}; fwrite(px,1,3,f);} fclose(f); } // H3TEMP
     for (size_t i = 0; i < expected.state.size(); ++i) {
         if (expected.state[i] == reference::PixelState::NoSurface) continue;
         const auto x = static_cast<int64_t>(i % view.width), y = static_cast<int64_t>(i / view.width);
