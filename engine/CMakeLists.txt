@@ -5,7 +5,8 @@ add_library(phantom_graph STATIC
   graph/builder.cpp
   graph/compile.cpp
   graph/dump.cpp
-  graph/memory_plan.cpp)
+  graph/memory_plan.cpp
+  graph/structure.cpp)
 target_include_directories(phantom_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_graph PUBLIC Vulkan::Headers)
 

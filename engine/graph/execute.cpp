@@ -1,6 +1,7 @@
 #include "engine/graph/execute.h"
 
 #include "engine/graph/compile.h"
+#include "engine/graph/structure.h"
 #include "engine/vk/debug.h"
 
 #include <algorithm>
@@ -189,6 +190,15 @@ void Executor::setGraph(GraphDecl graph) {
         slots_[i] = std::make_unique<Slot>();
         createSlot(*slots_[i], i);
     }
+}
+
+bool Executor::updateGraph(GraphDecl graph) {
+    if (!sameStructure(graph_, graph)) {
+        setGraph(std::move(graph));
+        return true;
+    }
+    graph_ = std::move(graph);
+    return false;
 }
 
 void Executor::createSlot(Slot& slot, uint32_t index) {

@@ -74,6 +74,10 @@ public:
 
     // Compiles the graph for this device and creates every slot's transients. Throws CompileError.
     void setGraph(GraphDecl graph);
+    // The next frames' graph: when it has the structure of the current one (graph/structure.h) only
+    // its record functions are taken, with no recompile; otherwise it is set as by setGraph, after
+    // the frames in flight complete. Returns whether it recompiled.
+    bool updateGraph(GraphDecl graph);
     const CompiledGraph& compiled() const { return compiled_; }
     const GraphDecl& graph() const { return graph_; }
     uint32_t framesInFlight() const { return static_cast<uint32_t>(slots_.size()); }
