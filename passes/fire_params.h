@@ -28,7 +28,7 @@ struct FireParams {
 // One particle, std430 (fire_particles.comp writes it).
 struct GpuParticle {
     glm::vec4 position;   // xyz: world position, w: remaining life, (0, 1]
-    glm::vec4 intensity;  // rgb: point-light intensity, w: the spawn generation (an integer)
+    glm::vec4 intensity;  // rgb: point-light intensity, w: the spawn generation (exact below 2^24)
 };
 static_assert(sizeof(GpuParticle) == 32, "std430 layout of Particle in fire_particles.comp");
 
@@ -64,6 +64,10 @@ inline void checkFireGroups(uint32_t groups, uint32_t particles) {
                                     std::to_string(particles));
     }
 }
+
+// Lives already completed at `lives` (time / lifetime, >= 0), counted modulo 2^32 like the hash's
+// generation input, so any frame time has a generation.
+inline uint32_t fireLivesElapsed(double lives) { return static_cast<uint32_t>(std::fmod(std::floor(lives), 4294967296.0)); }
 
 // Frame time: the simulation is a function of it, so it must be a finite, non-negative number.
 inline void checkFireTime(double seconds) {

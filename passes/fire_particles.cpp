@@ -2,6 +2,8 @@
 
 #include "engine/graph/execute.h"
 
+#include <cmath>
+
 namespace phantom::passes {
 
 using namespace phantom::graph;
@@ -10,7 +12,8 @@ namespace {
 
 struct Push {  // fire_particles.comp's block
     glm::vec4 emitter;
-    float time, lifetime, riseSpeed, buoyancy, turbulence, power;
+    uint32_t livesElapsed;
+    float lifeFraction, lifetime, riseSpeed, buoyancy, turbulence, power;
     uint32_t count, seed;
 };
 
@@ -33,8 +36,10 @@ ResourceRef FireParticlesPass::add(GraphBuilder& graph, ResourceRef particles, c
     graph.addPass("fire_particles:" + graph.decl().resources.at(particles.id).name, QueueClass::Compute, true, [&](PassBuilder& pass) {
         particles = pass.write(particles, Access::StorageWriteCompute);
         return [this, target = particles.id, fire](PassContext& ctx) {
+            const double lives = time_ / fire.lifetime;
             const Push push{glm::vec4(fire.emitterPosition, fire.emitterRadius),
-                            static_cast<float>(time_),
+                            fireLivesElapsed(lives),
+                            static_cast<float>(lives - std::floor(lives)),
                             fire.lifetime,
                             fire.riseSpeed,
                             fire.buoyancy,

@@ -17,7 +17,8 @@ layout(set = 0, binding = 0, std430) writeonly buffer Particles {
 
 layout(push_constant) uniform Push {
     vec4 emitter;  // xyz: position, w: radius
-    float time;
+    uint livesElapsed;      // floor(time / lifetime), split off on the host so float keeps its
+    float lifeFraction;     // precision however long the fire burns: time / lifetime - livesElapsed
     float lifetime;
     float riseSpeed;
     float buoyancy;
@@ -34,10 +35,10 @@ void main() {
     const uint index = gl_GlobalInvocationID.x;
     if (index >= push.count) return;
     // Each particle is born at its own phase of the cycle, so births are spread evenly in time.
-    const float lives = push.time / push.lifetime + fireUniform(push.seed, index, 0u, 7u);
-    const float generationF = floor(lives);
-    const uint generation = uint(generationF);
-    const float s = lives - generationF;  // fraction of the life already lived
+    const float lives = push.lifeFraction + fireUniform(push.seed, index, 0u, 7u);
+    const float livesDone = floor(lives);
+    const uint generation = push.livesElapsed + uint(livesDone);
+    const float s = lives - livesDone;  // fraction of the life already lived
     const float age = s * push.lifetime;
 
     const float radius = push.emitter.w * sqrt(fireUniform(push.seed, index, generation, 0u));
@@ -56,5 +57,5 @@ void main() {
     const float remaining = 1.0 - s;
     const vec3 intensity = push.power / float(push.count) * remaining * mix(kEmberColor, kFlameColor, remaining);
     particles[index].position = vec4(position, remaining);
-    particles[index].intensity = vec4(intensity, generationF);
+    particles[index].intensity = vec4(intensity, float(generation));
 }

@@ -30,11 +30,12 @@ passes::PlaneGrid floorUnderFire() {
     return grid;
 }
 
-double safeFireTime(const passes::FireParams& fire) {
-    for (double seconds = 1.25; seconds < 20.0; seconds += 0.0625) {
+double safeFireTime(const passes::FireParams& fire, double from) {
+    for (double seconds = from; seconds < from + 20.0; seconds += 0.0625) {
         if (reference::fireGenerationMargin(fire, seconds) >= 1e-4) return seconds;
     }
-    throw std::runtime_error("no frame time in 1.25..20 s keeps every particle 1e-4 lives from a birth");
+    throw std::runtime_error("no frame time in 20 s from " + std::to_string(from) +
+                             " s keeps every particle 1e-4 lives from a birth");
 }
 
 namespace {

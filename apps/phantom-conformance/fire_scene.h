@@ -17,9 +17,9 @@ namespace phantom::conformance {
 passes::FireParams smallFire(uint32_t particles, uint32_t seed);
 // The floor under it: 1.6 m square, 24 x 24 points, normal +Y.
 passes::PlaneGrid floorUnderFire();
-// A frame time at which no particle is within 1e-4 of a life of its birth or death, so float and
-// double agree on every particle's generation.
-double safeFireTime(const passes::FireParams& fire);
+// The first frame time from `from` on (in 1/16 s steps) at which no particle is within 1e-4 of a
+// life of its birth or death, so float and double agree on every particle's generation.
+double safeFireTime(const passes::FireParams& fire, double from = 1.25);
 
 struct FireFrame {
     std::vector<passes::GpuParticle> particles;

@@ -46,7 +46,7 @@ std::vector<FireParticle> fireParticles(const passes::FireParams& fire, double s
     for (uint32_t i = 0; i < fire.particleCount; ++i) {
         const double lives = livesLived(fire, i, seconds);
         const double generation = std::floor(lives);
-        const auto g = static_cast<uint32_t>(generation);
+        const uint32_t g = passes::fireLivesElapsed(lives);
         const double lived = lives - generation;
         const double age = lived * fire.lifetime;
         const double radius = fire.emitterRadius * std::sqrt(fireUniform(fire.seed, i, g, 0));
