@@ -1,7 +1,7 @@
 // The virtual fire's speed/accuracy table: for N = 4096 and 65536 particles and K = 1, 4, 16, 64,
 // 256 and N groups, the GPU time of the simulation plus the grouping (executor per-pass timestamps,
-// median over the measured frames after warm-up, two frames in flight, particles and lights as
-// transients), and the error of the floor's irradiance under the K lights against all N particles
+// median over the measured frames after warm-up, two frames in flight; particles a transient, lights
+// an imported device-local buffer per slot), and the error of the floor's irradiance under the K lights against all N particles
 // as lights (K = N, the reference): relative RMS over a 24 x 24 grid under the fire, computed on the
 // CPU in double from the read-back particles and lights of one more frame.
 // Prints markdown.  Usage: phantom_fire_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
@@ -48,18 +48,28 @@ struct Timing {
 Timing measureTime(vk::Context& context, const passes::FireParams& fire, uint32_t groups) {
     passes::FireParticlesPass particlesPass(context);
     passes::FireGroupsPass groupsPass(context);
+    // The lights stay in device memory, as a lighting pass would read them; one buffer per slot.
+    std::vector<vk::Buffer> lightBuffers;
+    for (uint32_t slot = 0; slot < kFramesInFlight; ++slot) {
+        lightBuffers.emplace_back(context,
+                                  vk::BufferInfo{passes::FireGroupsPass::bufferBytes(groups), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                 vk::HostAccess::None, {}},
+                                  "fire_lights#" + std::to_string(slot));
+    }
+    ImportDesc lightsImport;
+    lightsImport.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     GraphBuilder graph;
+    const ResourceRef lights = graph.importBuffer("fire_lights", lightBuffers[0].size(), lightsImport);
     const ResourceRef particles = particlesPass.add(
         graph, graph.createBuffer("fire_particles", passes::FireParticlesPass::bufferBytes(fire.particleCount)), fire);
-    graph.markOutput(groupsPass.add(graph, particles,
-                                    graph.createBuffer("fire_lights", passes::FireGroupsPass::bufferBytes(groups)), fire,
-                                    groups));
+    graph.markOutput(groupsPass.add(graph, particles, lights, fire, groups));
     Executor executor(context, kFramesInFlight);
     executor.setGraph(graph.take());
     std::vector<FrameTiming> timings;
     for (int f = 0; f < kWarmupFrames + kMeasuredFrames; ++f) {
         particlesPass.setTime(f * kFrameSeconds);
-        executor.beginFrame();
+        const uint32_t slot = executor.beginFrame();
+        executor.bindBuffer(lights.id, lightBuffers[slot].handle());
         executor.submitFrame();
         for (FrameTiming& t : executor.takeTimings()) timings.push_back(std::move(t));
     }
