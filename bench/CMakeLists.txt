@@ -23,3 +23,6 @@ target_link_libraries(phantom_shadow_volume_bench PRIVATE phantom_passes phantom
 
 add_executable(phantom_fire_bench fire_bench.cpp)
 target_link_libraries(phantom_fire_bench PRIVATE phantom_passes phantom_reference)
+
+add_executable(phantom_lighting_bench lighting_bench.cpp)
+target_link_libraries(phantom_lighting_bench PRIVATE phantom_passes phantom_scene phantom_track phantom_reference)
