@@ -120,7 +120,8 @@ target_compile_definitions(phantom_scene_assets_tests PRIVATE PHANTOM_TEST_DATA=
 gtest_discover_tests(phantom_scene_assets_tests DISCOVERY_TIMEOUT 60)
 
 # Virtual lights on the CPU: the shadow budget and the Embree lighting reference against closed forms.
-add_executable(phantom_lighting_tests lighting/light_budget_test.cpp lighting/light_reference_test.cpp)
+add_executable(phantom_lighting_tests lighting/light_budget_test.cpp lighting/light_checks_test.cpp
+  lighting/light_reference_test.cpp)
 target_include_directories(phantom_lighting_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_lighting_tests PRIVATE phantom_reference glm::glm GTest::gtest_main)
 gtest_discover_tests(phantom_lighting_tests DISCOVERY_TIMEOUT 60)
