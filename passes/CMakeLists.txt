@@ -6,6 +6,7 @@ add_library(phantom_passes STATIC
   camera_upload.cpp
   composite.cpp
   fire_groups.cpp
+  fire_light_placement.cpp
   fire_particles.cpp
   fullscreen_image.cpp
   lit_object.cpp

@@ -34,7 +34,19 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
     for (const LightingOccluder& o : frame.occluders) occluderBounds.push_back(o.bounds);
 
     MixedRealityOutputs out;
-    out.shadowed = chooseShadowedLights(frame.lights, frame.focus, frame.shadowBudget);
+    if (!frame.castsShadows.empty() && frame.castsShadows.size() != frame.lights.size()) {
+        throw std::invalid_argument("mixed-reality lighting: castsShadows has " + std::to_string(frame.castsShadows.size()) +
+                                    " entries for " + std::to_string(frame.lights.size()) + " lights");
+    }
+    // The budget goes to the lights that may cast: the others compete with no contribution.
+    std::vector<GpuLight> candidates = frame.lights;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        if (!frame.castsShadows.empty() && !frame.castsShadows[i]) candidates[i].color = glm::vec4(0.0f);
+    }
+    out.shadowed = chooseShadowedLights(candidates, frame.focus, frame.shadowBudget);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        if (!frame.castsShadows.empty() && !frame.castsShadows[i]) out.shadowed[i] = false;
+    }
     ResourceRef depth = graph.createImage("lighting_depth_stencil", {depthStencilFormat_, width, height, 1, false});
     ResourceRef s = graph.createImage("phantom_light", {kLightFormat, width, height, 1, false});
     ResourceRef objects = graph.createImage("object_color", {kLightFormat, width, height, 1, false});
@@ -62,7 +74,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
         }
         const std::string name = "light" + std::to_string(i);
         const ShadowLight light = shadowLightOf(frame.lights[i]);
-        const StencilMode mode = chooseStencilMode(frame.view, light, occluderBounds);
+        const StencilMode mode = chooseStencilMode(frame.view, light, occluderBounds, frame.forcedVolumes);
         std::vector<ShadowVolume> volumes;
         for (size_t o = 0; o < frame.occluders.size(); ++o) {
             const LightingOccluder& occluder = frame.occluders[o];

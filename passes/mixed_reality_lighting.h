@@ -23,6 +23,7 @@
 #include <glm/glm.hpp>
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace phantom::passes {
@@ -43,6 +44,8 @@ struct MixedRealityFrame {
     ShadowView view;
     glm::mat4 clipFromWorld{1.0f};  // infinite far plane, the same as `view`
     size_t shadowBudget = std::numeric_limits<size_t>::max();
+    std::vector<bool> castsShadows;  // per light; empty: every light may; false ones light unshadowed
+    std::optional<StencilMode> forcedVolumes;  // z-pass or z-fail for every light instead of the choice
     glm::vec3 focus{0.0f};  // where the light budget measures contributions: the phantoms' bounds centre
     glm::vec3 objectAmbient{0.0f};  // ambient irradiance / pi at the virtual objects
     RealCompositeMode mode;

@@ -7,10 +7,12 @@
 #include "engine/track/phantom_trace.h"
 #include "engine/track/tag_pose.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace phantom::apps {
@@ -104,7 +106,8 @@ int chooseBands(const scene::SceneDesc& scene, SceneAssets& assets) {
     std::vector<std::vector<sh::OrderError>> errors;
     int bands = 1;
     for (const SceneObject& object : assets.objects) {
-        errors.push_back(sh::errorByOrder(object.bake.payload, object.bake.header.floatsPerVertex, assets.bakedBands,
+        if (!object.bake) continue;
+        errors.push_back(sh::errorByOrder(object.bake->payload, object.bake->header.floatsPerVertex, assets.bakedBands,
                                           object.lighting, object.albedo));
         bands = std::max(bands, sh::lowestOrderMeeting(errors.back(), *scene.lighting.errorTarget));
     }
@@ -119,10 +122,77 @@ int chooseBands(const scene::SceneDesc& scene, SceneAssets& assets) {
     if (bands > 1) why << "; " << bands - 1 << " bands: " << oneFewer;
     why << ")";
     assets.orderChoice = why.str();
-    return assets.objects.empty() ? assets.bakedBands : bands;
+    return errors.empty() ? assets.bakedBands : bands;
+}
+
+passes::GpuLight unplacedLight(const scene::LightDesc& light) {
+    passes::GpuLight g{};
+    g.color = glm::vec4(glm::vec3(light.color * light.intensity), static_cast<float>(light.range));
+    g.cone = {static_cast<float>(std::cos(glm::radians(light.innerDegrees))),
+              static_cast<float>(std::cos(glm::radians(light.outerDegrees))), 0.0f, 0.0f};
+    switch (light.type) {
+        case scene::LightDesc::Type::Point: g.cone.z = float(passes::LightType::Point); break;
+        case scene::LightDesc::Type::Spot: g.cone.z = float(passes::LightType::Spot); break;
+        case scene::LightDesc::Type::Directional: g.cone.z = float(passes::LightType::Directional); break;
+    }
+    return g;
+}
+
+// The casters' report goes out at load: what an open or non-manifold mesh does to its shadows.
+std::optional<scene::ShadowCaster> casterFor(const scene::Mesh& mesh, const std::string& name) {
+    scene::ShadowCasterReport report;
+    std::optional<scene::ShadowCaster> caster = scene::buildShadowCaster(mesh, &report);
+    std::printf("  %s\n", report.summary(name).c_str());
+    return caster;
+}
+
+// Virtual lights, fires, compositing and shadows (docs/scene-format.md, docs/lights.md).
+void loadLighting(const scene::SceneDesc& scene, SceneAssets& assets) {
+    for (const scene::LightDesc& l : scene.lights) {
+        SceneLight light;
+        light.name = l.name;
+        light.unplaced = unplacedLight(l);
+        light.parentFromLight = l.trackedMarker ? l.pose.parentFromLocal() : scene.worldFromLocal(l.pose);
+        light.trackedMarker = l.trackedMarker;
+        light.trackedMarkerSize = l.trackedMarkerSize;
+        light.castsShadows = l.castsShadows;
+        assets.lights.push_back(light);
+    }
+    for (const scene::FireDesc& f : scene.fires) {
+        SceneFire fire;
+        fire.name = f.name;
+        fire.params.emitterRadius = static_cast<float>(f.radius);
+        fire.params.particleCount = static_cast<uint32_t>(f.particles);
+        fire.params.seed = static_cast<uint32_t>(f.seed);
+        fire.params.power = static_cast<float>(f.power);
+        fire.groups = static_cast<uint32_t>(f.groups);
+        // The fire's frame has its flames along +y; the placement's +z is up in the scene.
+        fire.worldFromFire = scene.worldFromLocal(f.pose) * glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(1, 0, 0));
+        assets.fires.push_back(fire);
+    }
+    const scene::CompositingDesc& c = scene.compositing;
+    assets.compositing.kind = c.mode == scene::CompositingDesc::Mode::Brighten ? passes::RealCompositeMode::Kind::Brighten
+                                                                               : passes::RealCompositeMode::Kind::DarkenRestore;
+    assets.compositing.ambient = static_cast<float>(c.darken);
+    assets.objectAmbient = glm::vec3(c.ambient);
+    if (scene.shadows.budget) assets.shadowBudget = static_cast<size_t>(*scene.shadows.budget);
+    if (scene.shadows.volumes == scene::ShadowsDesc::Volumes::ZPass) assets.forcedVolumes = passes::StencilMode::ZPass;
+    if (scene.shadows.volumes == scene::ShadowsDesc::Volumes::ZFail) assets.forcedVolumes = passes::StencilMode::ZFail;
+    if (!assets.lit()) return;
+    for (SceneObject& object : assets.objects) object.caster = casterFor(object.mesh, "object " + object.name);
+    if (scene.shadows.phantomsCast) {
+        for (ScenePhantom& phantom : assets.phantoms) phantom.caster = casterFor(phantom.mesh, "phantom " + phantom.name);
+    }
 }
 
 }  // namespace
+
+passes::GpuLight placeLight(const passes::GpuLight& unplaced, const glm::dmat4& parentFromLight) {
+    passes::GpuLight g = unplaced;
+    g.position = glm::vec4(glm::vec3(parentFromLight * glm::dvec4(0, 0, 0, 1)), 0.0f);
+    g.direction = glm::vec4(glm::vec3(glm::normalize(glm::dvec3(parentFromLight * glm::dvec4(0, 0, 1, 0)))), 0.0f);
+    return g;
+}
 
 std::vector<glm::vec4> lightingForGpu(const sh::ShRgb& lighting) {
     std::vector<glm::vec4> out;
@@ -166,14 +236,16 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
         SceneObject object;
         object.name = o.name;
         object.mesh = atField(scene, field + ".mesh", [&] { return scene::loadMesh(o.mesh); });
-        object.bake = atField(scene, field + ".bake", [&] {
+        if (!o.bake.empty()) {
+            object.bake = atField(scene, field + ".bake", [&] {
             bake::BakeFile file = bake::readBakeFile(o.bake);
             if (file.header.kind != 0) throw bake::BakeFileError("'" + o.bake.string() + "' is a receiver bake, not an object's");
             bake::checkMatchesMesh(file, o.bake.string(), object.mesh.positions.size(), scene::geometryHash(object.mesh),
                                    o.mesh.string());
             return file;
         });
-        bakedBands = std::min(bakedBands, static_cast<int>(object.bake.header.order));
+            bakedBands = std::min(bakedBands, static_cast<int>(object.bake->header.order));
+        }
         object.worldFromModel = scene.worldFromLocal(o.pose);
         object.albedo = o.albedo;
         assets.objects.push_back(std::move(object));
@@ -208,6 +280,7 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
     assets.bakedBands = probeLighting ? bakedBands : 0;
     // L_model(d) = L_probe(P^T R d) for world-from-model R and world-from-probe P: rotate by R^T P.
     for (SceneObject& object : assets.objects) {
+        if (!object.bake) continue;
         object.lighting = sh::rotate(*probeLighting, glm::transpose(rotationOf(object.worldFromModel)) * worldFromProbe);
     }
     for (SceneReceiver& receiver : assets.receivers) {
@@ -215,6 +288,7 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
         receiver.lighting = sh::rotate(*probeLighting, glm::transpose(r) * worldFromProbe);
     }
     assets.bands = probeLighting ? chooseBands(scene, assets) : 0;
+    loadLighting(scene, assets);
     return assets;
 }
 

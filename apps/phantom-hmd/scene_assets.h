@@ -6,10 +6,15 @@
 
 #include "engine/bake/transfer_file.h"
 #include "engine/scene/mesh.h"
+#include "engine/scene/shadow_caster.h"
 #include "engine/scene/scene_file.h"
 #include "engine/sh/probe.h"
 #include "engine/track/marker_map.h"
 #include "engine/track/tracker.h"
+#include "passes/fire_params.h"
+#include "passes/light_types.h"
+#include "passes/real_composite.h"
+#include "passes/shadow_volume_choice.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -23,15 +28,33 @@ struct ScenePhantom {
     std::string name;
     scene::Mesh mesh;
     glm::dmat4 worldFromModel{1.0};
+    std::optional<scene::ShadowCaster> caster;  // when the scene's lights need it; none: casts nothing
 };
 
 struct SceneObject {
     std::string name;
     scene::Mesh mesh;
-    bake::BakeFile bake;
+    std::optional<bake::BakeFile> bake;  // lit by the probe through its transfer
     glm::dmat4 worldFromModel{1.0};
     glm::dvec3 albedo{0.8};
     sh::ShRgb lighting;  // the probe in the object's model frame, the frame its transfer was baked in
+    std::optional<scene::ShadowCaster> caster;
+};
+
+struct SceneLight {
+    std::string name;
+    passes::GpuLight unplaced;  // colour, range, cone and type; placeLight gives it a pose
+    glm::dmat4 parentFromLight{1.0};  // the parent: the world, or the tracked marker's tag
+    std::optional<int> trackedMarker;
+    double trackedMarkerSize = 0;
+    bool castsShadows = true;
+};
+
+struct SceneFire {
+    std::string name;
+    passes::FireParams params;  // in the fire's own frame: emitter at the origin, flames up +y
+    uint32_t groups = 16;
+    glm::dmat4 worldFromFire{1.0};
 };
 
 struct SceneReceiver {
@@ -49,6 +72,13 @@ struct SceneAssets {
     std::vector<ScenePhantom> phantoms;
     std::vector<SceneObject> objects;
     std::vector<SceneReceiver> receivers;
+    std::vector<SceneLight> lights;
+    std::vector<SceneFire> fires;
+    passes::RealCompositeMode compositing;
+    glm::vec3 objectAmbient{0.0f};
+    std::optional<size_t> shadowBudget;
+    std::optional<passes::StencilMode> forcedVolumes;
+    bool lit() const { return !lights.empty() || !fires.empty(); }
     int bands = 0;       // the SH order drawn (0 without a probe)
     int bakedBands = 0;  // the lowest baked order over objects and receivers
     std::string orderChoice;  // how `bands` was chosen, for the start-up report
@@ -56,6 +86,9 @@ struct SceneAssets {
 
 // Throws SceneError naming the field whose file failed to load or did not match.
 SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize);
+
+// A light record placed by parent-from-light: position at its origin, shining along its +z.
+passes::GpuLight placeLight(const passes::GpuLight& unplaced, const glm::dmat4& parentFromLight);
 
 // SH lighting as the GPU reads it: rgb in a vec4 per coefficient.
 std::vector<glm::vec4> lightingForGpu(const sh::ShRgb& lighting);

@@ -5,7 +5,9 @@
 #include "passes/camera_upload.h"
 #include "passes/readback.h"
 
+#include <algorithm>
 #include <cstring>
+#include <limits>
 
 namespace phantom::apps {
 
@@ -15,6 +17,7 @@ namespace {
 
 constexpr VkFormat kLinearFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kDepthStencilFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;
 
 template <typename T>
 vk::Buffer hostBuffer(const vk::Context& context, const std::vector<T>& data, VkBufferUsageFlags usage,
@@ -30,6 +33,22 @@ std::unique_ptr<passes::CameraUndistortPass> undistortFor(const vk::Context& con
     const track::UndistortMap map = track::computeUndistortMap(assets.calibration);
     return std::make_unique<passes::CameraUndistortPass>(context, static_cast<uint32_t>(map.width),
                                                          static_cast<uint32_t>(map.height), map.sourcePositions);
+}
+
+passes::WorldBounds worldBounds(const scene::Mesh& mesh, const glm::dmat4& worldFromModel) {
+    passes::WorldBounds bounds{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max())};
+    for (const glm::vec3& p : mesh.positions) {
+        const glm::dvec3 w(worldFromModel * glm::dvec4(glm::dvec3(p), 1.0));
+        bounds.lo = glm::min(bounds.lo, w);
+        bounds.hi = glm::max(bounds.hi, w);
+    }
+    return bounds;
+}
+
+uint32_t lightRecords(const SceneAssets& assets) {
+    size_t count = assets.lights.size();
+    for (const SceneFire& fire : assets.fires) count += fire.groups;
+    return static_cast<uint32_t>(count);
 }
 
 }  // namespace
@@ -49,20 +68,24 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
       phantomDepth_(context, kDepthFormat),
       receiverShadow_(context, kLinearFormat, kDepthFormat),
       shLighting_(context, kLinearFormat, kDepthFormat),
+      assets_(assets),
       outputs_(context, width_, height_, 1, framesInFlight) {
     for (const ScenePhantom& phantom : assets.phantoms) {
-        phantoms_.push_back(upload(phantom.mesh, phantom.worldFromModel, "phantom." + phantom.name));
+        phantoms_.push_back(upload(phantom.mesh, phantom.worldFromModel, "phantom." + phantom.name, phantom.caster));
     }
     for (const SceneObject& object : assets.objects) {
         GpuObject gpu;
-        gpu.mesh = upload(object.mesh, object.worldFromModel, "object." + object.name);
-        gpu.transfer = hostBuffer(context, object.bake.payload, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                  "object." + object.name + ".transfer");
-        gpu.lighting = hostBuffer(context, lightingForGpu(object.lighting), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                  "object." + object.name + ".lighting");
-        gpu.stride = object.bake.header.floatsPerVertex;
-        gpu.bakedBands = object.bake.header.order;
+        gpu.mesh = upload(object.mesh, object.worldFromModel, "object." + object.name, object.caster);
         gpu.albedo = glm::vec3(object.albedo);
+        if (object.bake) {
+            gpu.baked = true;
+            gpu.transfer = hostBuffer(context, object.bake->payload, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                      "object." + object.name + ".transfer");
+            gpu.lighting = hostBuffer(context, lightingForGpu(object.lighting), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                      "object." + object.name + ".lighting");
+            gpu.stride = object.bake->header.floatsPerVertex;
+            gpu.bakedBands = object.bake->header.order;
+        }
         objects_.push_back(std::move(gpu));
     }
     for (const SceneReceiver& receiver : assets.receivers) {
@@ -75,10 +98,21 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
         gpu.bakedBands = receiver.bake.header.order;
         receivers_.push_back(std::move(gpu));
     }
+    if (assets.lit()) {
+        lighting_ = std::make_unique<passes::MixedRealityLighting>(context, kDepthStencilFormat, kOutputFormat);
+        fireParticles_ = std::make_unique<passes::FireParticlesPass>(context);
+        fireGroups_ = std::make_unique<passes::FireGroupsPass>(context);
+        firePlacement_ = std::make_unique<passes::FireLightPlacementPass>(context);
+        lightCount_ = lightRecords(assets);
+        for (uint32_t i = 0; i < framesInFlight; ++i) {
+            lightBuffers_.push_back(hostBuffer(context, std::vector<passes::GpuLight>(lightCount_),
+                                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "lights#" + std::to_string(i)));
+        }
+    }
 }
 
-SceneFrame::GpuMesh SceneFrame::upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel,
-                                       const std::string& name) const {
+SceneFrame::GpuMesh SceneFrame::upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel, const std::string& name,
+                                       const std::optional<scene::ShadowCaster>& caster) const {
     std::vector<glm::vec4> positions;
     positions.reserve(mesh.positions.size());
     for (const glm::vec3& p : mesh.positions) positions.emplace_back(p, 1.0f);
@@ -88,7 +122,28 @@ SceneFrame::GpuMesh SceneFrame::upload(const scene::Mesh& mesh, const glm::dmat4
     gpu.vertexCount = static_cast<uint32_t>(mesh.positions.size());
     gpu.indexCount = static_cast<uint32_t>(mesh.indices.size());
     gpu.worldFromModel = glm::mat4(worldFromModel);
+    if (assets_.lit()) {
+        std::vector<passes::LitVertex> vertices;
+        for (size_t v = 0; v < mesh.positions.size(); ++v) vertices.push_back({mesh.positions[v], mesh.normals[v]});
+        gpu.litVertices = hostBuffer(context_, vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ".lit_vertices");
+        gpu.bounds = worldBounds(mesh, worldFromModel);
+    }
+    if (caster) {
+        gpu.occluder = std::make_unique<passes::ShadowOccluder>(
+            context_, passes::OccluderArrays{caster->positions, caster->indices, caster->edges, caster->edgeFaces}, name);
+    }
     return gpu;
+}
+
+passes::LitMesh SceneFrame::litMesh(GraphBuilder& graph, const std::string& name, const GpuMesh& mesh, const glm::vec3& color) {
+    passes::LitMesh lit;
+    lit.vertices = importStatic(graph, name + ".lit_vertices", mesh.litVertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    lit.indices = importStatic(graph, name + ".lit_indices", mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    lit.vertexCount = mesh.vertexCount;
+    lit.indexCount = mesh.indexCount;
+    lit.worldFromModel = mesh.worldFromModel;
+    lit.baseColor = color;
+    return lit;
 }
 
 passes::LiveTransform SceneFrame::transformOf(const glm::mat4& worldFromModel) const {
@@ -107,9 +162,10 @@ ResourceRef SceneFrame::importStatic(GraphBuilder& graph, const std::string& nam
     return ref;
 }
 
-GraphDecl SceneFrame::buildGraph() {
+GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
     GraphBuilder graph;
     staticImports_.clear();
+    viewFromWorld_ = state.viewFromWorld ? std::optional<glm::mat4>(glm::mat4(*state.viewFromWorld)) : std::nullopt;
     const ResourceRef outputRef = outputs_.importOutput(graph);
     const ResourceRef readbackRef = outputs_.importReadback(graph);
 
@@ -117,7 +173,21 @@ GraphDecl SceneFrame::buildGraph() {
     const ResourceRef linear = undistort_ ? undistort_->add(graph, encoded) : linearize_.add(graph, encoded, width_, height_);
     ResourceRef frame =
         background_.add(graph, linear, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, false}));
+    ResourceRef out;
+    if (!state.viewFromWorld) {
+        out = encode_.add(graph, frame, outputRef);
+    } else if (lighting_) {
+        out = addVirtualLights(graph, state, addEnvironment(graph, frame), outputRef);
+    } else {
+        out = encode_.add(graph, addEnvironment(graph, frame), outputRef);
+    }
+    graph.markOutput(passes::addReadback(graph, "readback", out, readbackRef));
+    return graph.take();
+}
 
+// Environment lighting: the receivers' phantom shadows on the camera pixels, and (without virtual
+// lights) the SH-lit objects depth-tested against the phantoms.
+ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
     if (!receivers_.empty() || !objects_.empty()) {
         std::vector<passes::PhantomMesh> phantoms;
         for (size_t i = 0; i < phantoms_.size(); ++i) {
@@ -145,8 +215,9 @@ GraphDecl SceneFrame::buildGraph() {
             target = receiverShadow_.addLive(graph, target, receiver, lighting, mesh.transform, static_cast<uint32_t>(bands_),
                                              "receiver_shadow." + std::to_string(i));
         }
-        for (size_t i = 0; i < objects_.size(); ++i) {
+        for (size_t i = 0; i < objects_.size() && !lighting_; ++i) {
             const GpuObject& o = objects_[i];
+            if (!o.baked) continue;
             const std::string name = "object" + std::to_string(i);
             passes::ShObject object;
             object.positions = importStatic(graph, name + ".positions", o.mesh.positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
@@ -164,15 +235,79 @@ GraphDecl SceneFrame::buildGraph() {
         frame = target.color;
     }
 
-    const ResourceRef out = encode_.add(graph, frame, outputRef);
-    graph.markOutput(passes::addReadback(graph, "readback", out, readbackRef));
-    return graph.take();
+    return frame;
 }
 
-void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, const std::optional<glm::dmat4>& viewFromWorld) {
+// The paper's virtual lights and shadows (passes/mixed_reality_lighting.h) over the camera image
+// the receivers already darkened, with the fires' group lights placed into this frame's light buffer.
+ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameState& state, ResourceRef camera,
+                                         ResourceRef output) {
+    ImportDesc lightImport;
+    lightImport.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    lightImport.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT};
+    ResourceRef lights = graph.importBuffer("lights", lightBuffers_[0].size(), lightImport);
+    lightBufferId_ = lights.id;
+
+    passes::MixedRealityFrame mr;
+    mr.lights = state.lights;
+    for (const SceneLight& light : assets_.lights) mr.castsShadows.push_back(light.castsShadows);
+    fireParticles_->setTime(state.seconds);
+    for (size_t f = 0; f < assets_.fires.size(); ++f) {
+        const SceneFire& fire = assets_.fires[f];
+        const std::string name = "fire" + std::to_string(f);
+        const ResourceRef particles = fireParticles_->add(
+            graph, graph.createBuffer(name + ".particles", {passes::FireParticlesPass::bufferBytes(fire.params.particleCount)}),
+            fire.params);
+        const ResourceRef groups = fireGroups_->add(
+            graph, particles, graph.createBuffer(name + ".lights", {passes::FireGroupsPass::bufferBytes(fire.groups)}),
+            fire.params, fire.groups);
+        lights = firePlacement_->add(graph, name + ".placement", groups, lights, fire.groups,
+                                     static_cast<uint32_t>(mr.lights.size()), glm::mat4(fire.worldFromFire));
+        mr.lights.resize(mr.lights.size() + fire.groups);  // their records are the GPU's: not for the budget
+        mr.castsShadows.resize(mr.lights.size(), false);
+    }
+    mr.lightBuffer = lights;
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (size_t i = 0; i < phantoms_.size(); ++i) {
+        const GpuMesh& mesh = phantoms_[i];
+        mr.phantoms.push_back(litMesh(graph, "phantom" + std::to_string(i), mesh, glm::vec3(1.0f)));
+        lo = glm::min(lo, mesh.bounds.lo);
+        hi = glm::max(hi, mesh.bounds.hi);
+        if (mesh.occluder) {
+            mr.occluders.push_back({importStatic(graph, "phantom" + std::to_string(i) + ".occluder", mesh.occluder->buffer(),
+                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT),
+                                    mesh.occluder.get(), mesh.worldFromModel, mesh.bounds});
+        }
+    }
+    for (size_t i = 0; i < objects_.size(); ++i) {
+        const GpuObject& o = objects_[i];
+        mr.objects.push_back(litMesh(graph, "object" + std::to_string(i), o.mesh, o.albedo));
+        if (o.mesh.occluder) {
+            mr.occluders.push_back({importStatic(graph, "object" + std::to_string(i) + ".occluder", o.mesh.occluder->buffer(),
+                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT),
+                                    o.mesh.occluder.get(), o.mesh.worldFromModel, o.mesh.bounds});
+        }
+    }
+    const cv::Matx33d& k = assets_.calibration.cameraMatrix;
+    mr.view = {k(0, 0), k(1, 1), k(0, 2), k(1, 2), width_, height_, assets_.nearPlane, *state.viewFromWorld};
+    mr.clipFromWorld = projection_ * glm::mat4(*state.viewFromWorld);
+    if (assets_.shadowBudget) mr.shadowBudget = *assets_.shadowBudget;
+    mr.forcedVolumes = assets_.forcedVolumes;
+    mr.focus = phantoms_.empty() ? glm::vec3(0.0f) : glm::vec3((lo + hi) * 0.5);
+    mr.objectAmbient = assets_.objectAmbient;
+    mr.mode = assets_.compositing;
+    mr.cameraLinear = camera;
+    mr.frame = output;
+    return lighting_->add(graph, mr).frame;
+}
+
+void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, const SceneFrameState& state) {
     ring_.write(slot, bgr.data, bgr.step, passes::PixelLayout::BGR8);
     ring_.bind(executor, slot);
-    viewFromWorld_ = viewFromWorld ? std::optional<glm::mat4>(glm::mat4(*viewFromWorld)) : std::nullopt;
+    if (lighting_ && state.viewFromWorld) {
+        std::memcpy(lightBuffers_[slot].mapped(), state.lights.data(), state.lights.size() * sizeof(passes::GpuLight));
+        executor.bindBuffer(lightBufferId_, lightBuffers_[slot].handle());
+    }
     for (const StaticImport& import : staticImports_) executor.bindBuffer(import.id, import.buffer);
     outputs_.bind(executor, slot);
 }

@@ -12,7 +12,11 @@
 #include "passes/camera_linearize.h"
 #include "passes/camera_staging_ring.h"
 #include "passes/camera_undistort.h"
+#include "passes/fire_groups.h"
+#include "passes/fire_light_placement.h"
+#include "passes/fire_particles.h"
 #include "passes/fullscreen_image.h"
+#include "passes/mixed_reality_lighting.h"
 #include "passes/phantom_depth.h"
 #include "passes/receiver_shadow.h"
 #include "passes/sh_vertex_lighting.h"
@@ -25,15 +29,23 @@
 
 namespace phantom::apps {
 
+// What changes from frame to frame.
+struct SceneFrameState {
+    std::optional<glm::dmat4> viewFromWorld;  // no value: tracking lost, virtual content hidden
+    std::vector<passes::GpuLight> lights;     // the scene's lights placed for this frame (assets order)
+    double seconds = 0;                       // the fires' clock
+};
+
 class SceneFrame {
 public:
     SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t framesInFlight);
 
-    graph::GraphDecl buildGraph();
-    // Writes the camera frame (8-bit BGR) into this slot's staging buffer, takes this frame's
-    // camera pose (no value: tracking lost, virtual content hidden) and binds the slot's imports.
-    void prepare(graph::Executor& executor, uint32_t slot, const cv::Mat& bgr,
-                 const std::optional<glm::dmat4>& viewFromWorld);
+    // The frame's graph for `state`: rebuilt every frame (Executor::updateGraph recompiles only
+    // when its structure changed: tracking lost or found, a light switching z-pass and z-fail).
+    graph::GraphDecl buildGraph(const SceneFrameState& state);
+    // Writes the camera frame (8-bit BGR) into this slot's staging buffer and the state's lights into
+    // its light buffer, and binds the slot's imports of the graph built last.
+    void prepare(graph::Executor& executor, uint32_t slot, const cv::Mat& bgr, const SceneFrameState& state);
     const uint8_t* readback(uint32_t slot) const;  // sRGB RGBA8, valid once the slot's frame completed
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
@@ -42,12 +54,16 @@ private:
     struct GpuMesh {
         vk::Buffer positions;
         vk::Buffer indices;
+        vk::Buffer litVertices;  // positions and normals, for the virtual lights (lit scenes only)
+        std::unique_ptr<passes::ShadowOccluder> occluder;
+        passes::WorldBounds bounds;
         uint32_t vertexCount = 0;
         uint32_t indexCount = 0;
         glm::mat4 worldFromModel{1.0f};
     };
     struct GpuObject {
         GpuMesh mesh;
+        bool baked = false;
         vk::Buffer transfer;
         vk::Buffer lighting;
         uint32_t stride = 0;
@@ -66,7 +82,12 @@ private:
         VkBuffer buffer = VK_NULL_HANDLE;
     };
 
-    GpuMesh upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel, const std::string& name) const;
+    GpuMesh upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel, const std::string& name,
+                   const std::optional<scene::ShadowCaster>& caster) const;
+    graph::ResourceRef addEnvironment(graph::GraphBuilder& graph, graph::ResourceRef frame);
+    graph::ResourceRef addVirtualLights(graph::GraphBuilder& graph, const SceneFrameState& state, graph::ResourceRef camera,
+                                        graph::ResourceRef output);
+    passes::LitMesh litMesh(graph::GraphBuilder& graph, const std::string& name, const GpuMesh& mesh, const glm::vec3& color);
     passes::LiveTransform transformOf(const glm::mat4& worldFromModel) const;
     graph::ResourceRef importStatic(graph::GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
                                     VkBufferUsageFlags usage);
@@ -85,6 +106,15 @@ private:
     passes::PhantomDepthPass phantomDepth_;
     passes::ReceiverShadowPass receiverShadow_;
     passes::ShVertexLightingPass shLighting_;
+    // Virtual lights and fire, in lit scenes only.
+    const SceneAssets& assets_;
+    std::unique_ptr<passes::MixedRealityLighting> lighting_;
+    std::unique_ptr<passes::FireParticlesPass> fireParticles_;
+    std::unique_ptr<passes::FireGroupsPass> fireGroups_;
+    std::unique_ptr<passes::FireLightPlacementPass> firePlacement_;
+    std::vector<vk::Buffer> lightBuffers_;  // one per frame slot
+    uint32_t lightBufferId_ = ~0u;
+    uint32_t lightCount_ = 0;  // scene lights, then every fire's groups
     std::vector<GpuMesh> phantoms_;
     std::vector<GpuObject> objects_;
     std::vector<GpuReceiver> receivers_;

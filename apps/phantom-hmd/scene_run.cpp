@@ -8,6 +8,7 @@
 #include "engine/track/camera_projection.h"
 #include "engine/track/capture_thread.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -16,6 +17,46 @@ namespace phantom::apps {
 namespace {
 
 constexpr double kFilePlaybackFps = 30.0;  // a file's frame rate when --pace does not give one
+
+glm::dmat4 matrixOf(const track::Pose& pose) { return track::viewFromPose(pose.rotation, pose.translation); }
+
+// The scene's lights placed for this frame. A light on a tracked marker (the flashlight) follows
+// that tag: world-from-tag = world-from-camera x camera-from-tag, with the tag's planar candidate
+// chosen against its previous pose; while the tag is not in view the light is off.
+class LightPlacer {
+public:
+    explicit LightPlacer(const SceneAssets& assets) : assets_(assets), previous_(assets.lights.size()) {}
+
+    std::vector<passes::GpuLight> place(const track::TrackResult& tracked) {
+        std::vector<passes::GpuLight> lights;
+        for (size_t i = 0; i < assets_.lights.size(); ++i) {
+            const SceneLight& light = assets_.lights[i];
+            if (!light.trackedMarker) {
+                lights.push_back(placeLight(light.unplaced, light.parentFromLight));
+                continue;
+            }
+            const auto tag = std::find_if(tracked.detections.begin(), tracked.detections.end(),
+                                          [&](const track::TagDetection& d) { return d.id == *light.trackedMarker; });
+            if (tag == tracked.detections.end() || !tracked.cameraFromWorld) {
+                passes::GpuLight off = placeLight(light.unplaced, glm::dmat4(1.0));
+                off.color = glm::vec4(0.0f, 0.0f, 0.0f, off.color.w);
+                lights.push_back(off);
+                previous_[i].reset();
+                continue;
+            }
+            const track::TagPose pose =
+                track::estimateTagPose(*tag, assets_.calibration, {light.trackedMarkerSize, 1.0}, previous_[i]);
+            previous_[i] = pose.chosen;
+            const glm::dmat4 worldFromTag = glm::inverse(matrixOf(*tracked.cameraFromWorld)) * matrixOf(pose.chosen);
+            lights.push_back(placeLight(light.unplaced, worldFromTag * light.parentFromLight));
+        }
+        return lights;
+    }
+
+private:
+    const SceneAssets& assets_;
+    std::vector<std::optional<track::Pose>> previous_;
+};
 
 void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std::string& input) {
     std::printf("scene %s: input %s, %dx%d, fx %.2f fy %.2f%s\n", scene.file.c_str(), input.c_str(),
@@ -30,8 +71,20 @@ void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std:
                     p.mesh.positions.size(), p.mesh.triangleCount(), topology.boundaryEdges, topology.nonManifoldEdges);
     }
     for (const SceneObject& o : assets.objects) {
-        std::printf("  object %s: %zu vertices, transfer baked at %u bands\n", o.name.c_str(), o.mesh.positions.size(),
-                    o.bake.header.order);
+        if (o.bake) {
+            std::printf("  object %s: %zu vertices, transfer baked at %u bands%s\n", o.name.c_str(), o.mesh.positions.size(),
+                        o.bake->header.order, assets.lit() ? " (lit by the virtual lights here: the SH is not drawn)" : "");
+        } else {
+            std::printf("  object %s: %zu vertices, lit by the virtual lights\n", o.name.c_str(), o.mesh.positions.size());
+        }
+    }
+    for (const SceneLight& l : assets.lights) {
+        std::printf("  light %s%s%s\n", l.name.c_str(),
+                    l.trackedMarker ? (" on tracked marker " + std::to_string(*l.trackedMarker)).c_str() : "",
+                    l.castsShadows ? ", casts shadows" : "");
+    }
+    for (const SceneFire& f : assets.fires) {
+        std::printf("  fire %s: %u particles in %u lights\n", f.name.c_str(), f.params.particleCount, f.groups);
     }
     for (const SceneReceiver& r : assets.receivers) {
         std::printf("  receiver %s: ratios baked at %u bands\n", assets.phantoms[r.phantom].name.c_str(), r.bake.header.order);
@@ -95,8 +148,9 @@ int runScene(const SceneRunOptions& options) {
 
     SceneFrame frame(context, assets, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
-    executor.setGraph(frame.buildGraph());
-    if (!options.dumpGraph.empty()) writeGraphDump(options.dumpGraph, executor);
+    executor.setGraph(frame.buildGraph({}));
+    LightPlacer lights(assets);
+    uint64_t recompiles = 0;
 
     track::Tracker tracker(assets.tracker, track::MarkerMap(assets.markers), assets.calibration);
     track::CaptureThread capture(std::move(source), {options.paceFps});
@@ -128,20 +182,25 @@ int runScene(const SceneRunOptions& options) {
                                    : static_cast<double>(camera->sequence) / playbackFps;
         const track::TrackResult tracked = tracker.track(camera->image, seconds);
         ++statusCounts[tracked.status];
-        std::optional<glm::dmat4> view;
-        if (tracked.cameraFromWorld) view = track::viewFromPose(tracked.cameraFromWorld->rotation, tracked.cameraFromWorld->translation);
+        SceneFrameState state;
+        if (tracked.cameraFromWorld) state.viewFromWorld = matrixOf(*tracked.cameraFromWorld);
+        state.lights = lights.place(tracked);
+        state.seconds = seconds;
+        recompiles += executor.updateGraph(frame.buildGraph(state)) ? 1 : 0;
 
         lastSlot = executor.beginFrame();
         collect();
         captured[executor.frameIndex()] = camera->captureTime;
-        frame.prepare(executor, lastSlot, camera->image, view);
+        frame.prepare(executor, lastSlot, camera->image, state);
         executor.submitFrame();
         ++rendered;
     }
     executor.finish();
     collect();
+    if (!options.dumpGraph.empty()) writeGraphDump(options.dumpGraph, executor);
 
     const uint64_t tracked = statusCounts[track::TrackingStatus::Tracked];
+    std::printf("graph recompiled %lu time(s) after the first frame's\n", static_cast<unsigned long>(recompiles > 0 ? recompiles - 1 : 0));
     std::printf("frames %u: tracked %lu, held %lu, lost %lu; dropped by the capture thread %lu\n", rendered,
                 static_cast<unsigned long>(tracked), static_cast<unsigned long>(statusCounts[track::TrackingStatus::Held]),
                 static_cast<unsigned long>(statusCounts[track::TrackingStatus::Lost]),

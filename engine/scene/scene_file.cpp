@@ -306,6 +306,96 @@ PhantomDesc readPhantom(Fields& f, const SceneDesc& scene, std::set<std::string>
     return p;
 }
 
+LightDesc readLight(Fields& f, const SceneDesc& scene, std::set<std::string>& names) {
+    LightDesc light;
+    light.name = uniqueName(f, names);
+    const std::string type = f.string("type");
+    if (type == "point") {
+        light.type = LightDesc::Type::Point;
+    } else if (type == "spot") {
+        light.type = LightDesc::Type::Spot;
+    } else if (type == "directional") {
+        light.type = LightDesc::Type::Directional;
+    } else {
+        f.fail("type", "'" + type + "' is not point, spot or directional");
+    }
+    light.color = f.vec3("color", light.color);
+    for (int c = 0; c < 3; ++c) {
+        if (light.color[c] < 0) f.fail("color", "channels must not be negative");
+    }
+    light.intensity = f.positive("intensity", light.intensity);
+    light.range = f.number("range", light.range);
+    if (light.range < 0) f.fail("range", "must not be negative (0: unbounded)");
+    if (light.type == LightDesc::Type::Directional && light.range > 0) f.fail("range", "a directional light has no range");
+    if (light.type == LightDesc::Type::Spot) {
+        light.innerDegrees = f.number("inner_degrees", light.innerDegrees);
+        light.outerDegrees = f.number("outer_degrees", light.outerDegrees);
+        if (!(light.innerDegrees >= 0 && light.innerDegrees < light.outerDegrees && light.outerDegrees < 90)) {
+            f.fail("outer_degrees", "spot cone needs 0 <= inner_degrees < outer_degrees < 90");
+        }
+    }
+    light.pose = readPlacement(f, true);
+    if (light.pose.scale != 1.0) f.fail("scale", "a light has no scale");
+    checkMarkerReference(f, scene, light.pose);
+    f.object("tracked_marker", [&](Fields& t) {
+        light.trackedMarker = t.integer("id", 0, 1 << 20);
+        light.trackedMarkerSize = t.positive("size");
+        if (scene.marker(*light.trackedMarker)) {
+            t.fail("id", "marker " + std::to_string(*light.trackedMarker) +
+                             " is one of the world's markers; a tracked light's marker moves on its own");
+        }
+    });
+    if (light.trackedMarker && light.pose.marker) f.fail("marker", "give either marker or tracked_marker, not both");
+    light.castsShadows = f.boolean("casts_shadows", light.castsShadows);
+    return light;
+}
+
+void readCompositing(Fields& f, CompositingDesc& compositing) {
+    const std::string mode = f.string("mode", "brighten");
+    if (mode == "brighten") {
+        compositing.mode = CompositingDesc::Mode::Brighten;
+    } else if (mode == "darken_restore") {
+        compositing.mode = CompositingDesc::Mode::DarkenRestore;
+    } else {
+        f.fail("mode", "'" + mode + "' is not brighten or darken_restore");
+    }
+    compositing.darken = f.number("darken", compositing.darken);
+    if (compositing.darken < 0 || compositing.darken > 1) f.fail("darken", "F must be in [0, 1]");
+    compositing.ambient = f.vec3("ambient", compositing.ambient);
+    for (int c = 0; c < 3; ++c) {
+        if (compositing.ambient[c] < 0) f.fail("ambient", "channels must not be negative");
+    }
+}
+
+void readShadows(Fields& f, ShadowsDesc& shadows) {
+    if (f.has("budget")) shadows.budget = f.integer("budget", 0, 1024);
+    const std::string volumes = f.string("volumes", "auto");
+    if (volumes == "auto") {
+        shadows.volumes = ShadowsDesc::Volumes::Auto;
+    } else if (volumes == "z-pass") {
+        shadows.volumes = ShadowsDesc::Volumes::ZPass;
+    } else if (volumes == "z-fail") {
+        shadows.volumes = ShadowsDesc::Volumes::ZFail;
+    } else {
+        f.fail("volumes", "'" + volumes + "' is not auto, z-pass or z-fail");
+    }
+    shadows.phantomsCast = f.boolean("phantoms_cast", shadows.phantomsCast);
+}
+
+FireDesc readFire(Fields& f, const SceneDesc& scene, std::set<std::string>& names) {
+    FireDesc fire;
+    fire.name = uniqueName(f, names);
+    fire.pose = readPlacement(f, true);
+    checkMarkerReference(f, scene, fire.pose);
+    fire.radius = f.positive("radius", fire.radius);
+    fire.particles = f.integer("particles", 1, 1 << 22, fire.particles);
+    fire.groups = f.integer("groups", 1, 1 << 22, fire.groups);
+    if (fire.groups > fire.particles) f.fail("groups", "more groups than particles");
+    fire.seed = f.integer("seed", 0, 1 << 30, fire.seed);
+    fire.power = f.positive("power", fire.power);
+    return fire;
+}
+
 SceneDesc parse(const json& root, const std::filesystem::path& file) {
     SceneDesc scene;
     scene.file = file;
@@ -351,7 +441,7 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
         ObjectDesc object;
         object.name = uniqueName(o, objectNames);
         object.mesh = o.existingFile("mesh");
-        object.bake = o.existingFile("bake");
+        if (o.has("bake")) object.bake = o.existingFile("bake");
         object.albedo = o.vec3("albedo", object.albedo);
         for (int c = 0; c < 3; ++c) {
             if (object.albedo[c] < 0 || object.albedo[c] > 1) o.fail("albedo", "each channel must be in [0, 1]");
@@ -367,8 +457,17 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
         receiver.bake = r.existingFile("bake");
         scene.receivers.push_back(receiver);
     });
+    std::set<std::string> lightNames, fireNames;
+    f.eachObject("lights", [&](Fields& l) { scene.lights.push_back(readLight(l, scene, lightNames)); });
+    f.object("compositing", [&](Fields& c) { readCompositing(c, scene.compositing); });
+    f.object("shadows", [&](Fields& s) { readShadows(s, scene.shadows); });
+    f.eachObject("fire", [&](Fields& fire) { scene.fires.push_back(readFire(fire, scene, fireNames)); });
     f.finish();
-    if (!scene.objects.empty() && !scene.probe) throw SceneError(file, "probe", "virtual objects are lit by a probe: add one");
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        if (!scene.objects[i].bake.empty() && !scene.probe) {
+            throw SceneError(file, "objects[" + std::to_string(i) + "].bake", "a bake is lit by a probe: add one");
+        }
+    }
     if (!scene.receivers.empty() && !scene.probe) throw SceneError(file, "probe", "receivers need a probe: add one");
     return scene;
 }

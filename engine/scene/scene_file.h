@@ -98,9 +98,50 @@ struct LightingDesc {
 struct ObjectDesc {
     std::string name;
     std::filesystem::path mesh;
-    std::filesystem::path bake;  // phantom-bake MESH --out FILE
-    glm::dvec3 albedo{0.8};
+    std::filesystem::path bake;  // phantom-bake MESH --out FILE; empty: lit by the virtual lights only
+    glm::dvec3 albedo{0.8};      // the base colour, for the probe and the lights alike
     Placement pose;
+};
+
+// A virtual light. Spot and directional lights shine along their placement's +z axis.
+struct LightDesc {
+    enum class Type { Point, Spot, Directional };
+    std::string name;
+    Type type = Type::Point;
+    glm::dvec3 color{1.0};
+    double intensity = 1.0;  // irradiance at 1 m facing the light (point, spot); irradiance (directional)
+    double range = 0.0;      // metres beyond which the light gives nothing (0: unbounded)
+    double innerDegrees = 20.0, outerDegrees = 30.0;  // spot cone half-angles, inner < outer < 90
+    Placement pose;
+    // The virtual flashlight: the light's pose follows this tag, tracked every frame (it is not one
+    // of the world's markers); `pose` is then relative to the tag.
+    std::optional<int> trackedMarker;
+    double trackedMarkerSize = 0.0;
+    bool castsShadows = true;
+};
+
+struct CompositingDesc {
+    enum class Mode { Brighten, DarkenRestore };
+    Mode mode = Mode::Brighten;
+    double darken = 0.5;  // F of darken/restore, in [0, 1]
+    glm::dvec3 ambient{0.0};  // irradiance / pi added to virtual objects without a probe
+};
+
+struct ShadowsDesc {
+    enum class Volumes { Auto, ZPass, ZFail };
+    std::optional<int> budget;  // at most this many shadow-casting lights (the largest contributions)
+    Volumes volumes = Volumes::Auto;
+    bool phantomsCast = true;   // phantoms' volumes too: real shadows on virtual objects
+};
+
+struct FireDesc {
+    std::string name;
+    Placement pose;  // the emitter's centre; flames rise along the placement's +z
+    double radius = 0.05;
+    int particles = 4096;
+    int groups = 16;  // point lights the particles are grouped into (speed against accuracy)
+    int seed = 1;
+    double power = 1.0;
 };
 
 struct ReceiverDesc {
@@ -119,6 +160,10 @@ struct SceneDesc {
     LightingDesc lighting;
     std::vector<ObjectDesc> objects;
     std::vector<ReceiverDesc> receivers;
+    std::vector<LightDesc> lights;
+    CompositingDesc compositing;
+    ShadowsDesc shadows;
+    std::vector<FireDesc> fires;
 
     const MarkerDesc* marker(int id) const;
     const PhantomDesc* phantom(const std::string& name) const;

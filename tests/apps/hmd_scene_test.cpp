@@ -3,6 +3,8 @@
 // projects it and leaves the real world untouched elsewhere; a lost track hides it; bad scenes and
 // inputs fail with messages that name them.
 #include "engine/track/demo_camera.h"
+#include "engine/track/marker_map.h"
+#include "engine/track/synthetic_tag.h"
 #include "tests/apps/run_program.h"
 
 #include <gtest/gtest.h>
@@ -169,6 +171,78 @@ TEST(PhantomHmdScene, APhantomInFrontHidesTheVirtualObject) {
     const cv::Mat bunny = hullMask(projectedModel(dir / "probulator_bunny.obj", 4), 0);
     ASSERT_GT(cv::countNonZero(covered & bunny), 1000) << "the shelf must cover the bunny's outline in this view";
     EXPECT_LE(largestDifference(readOutput(dir / "phantom-out" / "frame.png"), demoFrame(4), covered), 1);
+}
+
+// The virtual flashlight and darken/restore: a spot 0.3 m above a second, tracked tag (id 7, lying
+// on the table 0.15 m from the world's marker), pointing down, 0.1 m along the tag's x. Where it
+// lands the table is brighter than F x D; without tag 7 in view the light is off and every table
+// pixel is F x D (the paper's step 5: darkened by F).
+TEST(PhantomHmdScene, TheFlashlightFollowsItsTrackedMarker) {
+    const fs::path dir = freshDirectory("scene-flashlight");
+    demoScene(dir, [](json& scene) {
+        scene["objects"] = json::array();
+        scene["receivers"] = json::array();
+        scene["tracking"].erase("smoothing");
+        scene["lights"] = {{{"name", "flashlight"}, {"type", "spot"}, {"intensity", 0.2}, {"inner_degrees", 8}, {"outer_degrees", 14},
+                            {"tracked_marker", {{"id", 7}, {"size", 0.08}}}, {"position", {0.1, 0, 0.3}},
+                            {"rotation", {{"axis", {1, 0, 0}}, {"degrees", 180}}}}};
+        scene["compositing"] = {{"mode", "darken_restore"}, {"darken", 0.5}};
+    });
+    using phantom::track::Pose;
+    const uint64_t sequence = 20;
+    const phantom::track::Calibration k = phantom::track::demoCalibration({640, 480});
+    const Pose worldFromTag7{cv::Matx33d::eye(), cv::Vec3d(-0.15, 0.12, 0.0), 0};
+    const Pose cameraFromTag7 = phantom::track::compose(phantom::track::demoTruePose(sequence), worldFromTag7);
+    cv::Mat withTag = demoFrame(sequence);
+    phantom::track::drawTag(withTag, phantom::track::tag36h11Pattern(7), 0.08, cameraFromTag7, k);
+    cv::imwrite((dir / "with_tag.png").string(), withTag);
+    cv::imwrite((dir / "without_tag.png").string(), demoFrame(sequence));
+
+    // Where the spot's axis meets the table: 0.1 m along tag 7's x, projected with the true pose.
+    cv::Vec3d rvec;
+    cv::Rodrigues(cameraFromTag7.rotation, rvec);
+    std::vector<cv::Point2d> expected;
+    cv::projectPoints(std::vector<cv::Point3d>{{0.1, 0, 0}}, rvec, cameraFromTag7.translation, cv::Mat(k.cameraMatrix), cv::noArray(),
+                      expected);
+
+    const cv::Mat table = hullMask(projectedModel(dir / "table.obj", sequence), -3);
+    for (const std::string input : {"with_tag.png", "without_tag.png"}) {
+        const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --frames 2 --input " + input, dir);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        const cv::Mat output = readOutput(dir / "phantom-out" / "frame.png");
+        const cv::Mat camera = input == "with_tag.png" ? withTag : demoFrame(sequence);
+        // F x D in sRGB, computed from the camera pixel: decode, halve, encode.
+        cv::Mat darkened(camera.size(), CV_8UC3);
+        for (int y = 0; y < camera.rows; ++y) {
+            for (int x = 0; x < camera.cols; ++x) {
+                for (int c = 0; c < 3; ++c) {
+                    const double e = camera.at<cv::Vec3b>(y, x)[c] / 255.0;
+                    const double linear = e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+                    const double half = 0.5 * linear;
+                    const double encoded = half <= 0.0031308 ? 12.92 * half : 1.055 * std::pow(half, 1 / 2.4) - 0.055;
+                    darkened.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uint8_t>(encoded * 255.0 + 0.5);
+                }
+            }
+        }
+        cv::Mat lit = cv::Mat::zeros(camera.size(), CV_8UC1);
+        for (int y = 0; y < camera.rows; ++y) {
+            for (int x = 0; x < camera.cols; ++x) {
+                const cv::Vec3b o = output.at<cv::Vec3b>(y, x), d = darkened.at<cv::Vec3b>(y, x);
+                if (table.at<uint8_t>(y, x) && o[1] > d[1] + 8) lit.at<uint8_t>(y, x) = 255;
+            }
+        }
+        if (input == "without_tag.png") {
+            EXPECT_EQ(cv::countNonZero(lit), 0) << "the flashlight must be off without its marker";
+            EXPECT_LE(largestDifference(output, darkened, table), 1);
+            continue;
+        }
+        ASSERT_GT(cv::countNonZero(lit), 50) << "no flashlight spot on the table";
+        const cv::Moments m = cv::moments(lit, true);
+        const cv::Point2d centre(m.m10 / m.m00, m.m01 / m.m00);
+        // Within 12 px: the 8 cm tag's tracked pose is good to about half a degree, 3 mm at the
+        // spot's 0.3 m lever, and the lit area's centroid is pulled by perspective and falloff.
+        EXPECT_LT(cv::norm(centre - expected[0]), 12.0) << "spot at " << centre << ", expected at " << expected[0];
+    }
 }
 
 TEST(PhantomHmdScene, ALostTrackHidesVirtualContent) {

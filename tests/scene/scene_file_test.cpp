@@ -146,7 +146,7 @@ TEST(SceneFile, ObjectsNeedAProbeAndCalibrationsAreChecked) {
     const std::string full = fullScene();
     const size_t probeStart = full.find("\"probe\"");
     const size_t probeEnd = full.find("\"lighting\"");
-    expectError(full.substr(0, probeStart) + full.substr(probeEnd), "probe", "lit by a probe");
+    expectError(full.substr(0, probeStart) + full.substr(probeEnd), "objects[0].bake", "lit by a probe");
 
     const std::filesystem::path broken = std::filesystem::temp_directory_path() / "phantom_scene_broken_calib.yml";
     std::ofstream(broken) << "%YAML:1.0\n---\nimage_width: 640\n";
@@ -157,6 +157,49 @@ TEST(SceneFile, ObjectsNeedAProbeAndCalibrationsAreChecked) {
                          "\"intrinsics\": {\"fx\": 500, \"fy\": 500, \"cx\": 320, \"cy\": 240, \"width\": 640, "
                          "\"height\": 480, \"distortion\": [0.1, 0.2, 0.3]}"),
                 "camera.intrinsics.distortion", "3");
+}
+
+std::string lightsScene(const std::string& lights, const std::string& rest = "") {
+    return R"({"version": 1, "markers": {"tags": [{"id": 0, "size": 0.16}]}, "lights": [)" + lights + "]" + rest + "}";
+}
+
+TEST(SceneFile, LightsCompositingShadowsAndFire) {
+    const SceneDesc scene = parseScene(lightsScene(R"(
+        {"name": "lamp", "type": "point", "color": [1, 0.9, 0.8], "intensity": 2, "range": 3, "position": [0, 0, 1]},
+        {"name": "flashlight", "type": "spot", "inner_degrees": 10, "outer_degrees": 20, "tracked_marker": {"id": 7, "size": 0.05}},
+        {"name": "sun", "type": "directional", "rotation": {"axis": [1, 0, 0], "degrees": 180}, "casts_shadows": false})",
+                                                   R"(, "compositing": {"mode": "darken_restore", "darken": 0.05, "ambient": [0.1, 0.1, 0.1]},
+      "shadows": {"budget": 1, "volumes": "z-fail", "phantoms_cast": false},
+      "fire": [{"name": "campfire", "marker": 0, "radius": 0.04, "particles": 2048, "groups": 8, "seed": 3}])"),
+                                       "/tmp/lights.json");
+    ASSERT_EQ(scene.lights.size(), 3u);
+    EXPECT_EQ(scene.lights[0].type, LightDesc::Type::Point);
+    EXPECT_DOUBLE_EQ(scene.lights[0].range, 3.0);
+    EXPECT_EQ(scene.lights[1].type, LightDesc::Type::Spot);
+    EXPECT_EQ(scene.lights[1].trackedMarker, 7);
+    EXPECT_DOUBLE_EQ(scene.lights[1].trackedMarkerSize, 0.05);
+    EXPECT_FALSE(scene.lights[2].castsShadows);
+    EXPECT_EQ(scene.compositing.mode, CompositingDesc::Mode::DarkenRestore);
+    EXPECT_DOUBLE_EQ(scene.compositing.darken, 0.05);
+    EXPECT_EQ(scene.shadows.budget, 1);
+    EXPECT_EQ(scene.shadows.volumes, ShadowsDesc::Volumes::ZFail);
+    EXPECT_FALSE(scene.shadows.phantomsCast);
+    ASSERT_EQ(scene.fires.size(), 1u);
+    EXPECT_EQ(scene.fires[0].groups, 8);
+    EXPECT_EQ(scene.fires[0].seed, 3);
+
+    expectError(lightsScene(R"({"name": "a", "type": "torch"})"), "lights[0].type", "torch");
+    expectError(lightsScene(R"({"name": "a", "type": "spot", "inner_degrees": 30, "outer_degrees": 20})"), "lights[0].outer_degrees",
+                "inner_degrees < outer_degrees");
+    expectError(lightsScene(R"({"name": "a", "type": "point", "range": -1})"), "lights[0].range", "negative");
+    expectError(lightsScene(R"({"name": "a", "type": "directional", "range": 2})"), "lights[0].range", "no range");
+    expectError(lightsScene(R"({"name": "a", "type": "spot", "tracked_marker": {"id": 0, "size": 0.1}})"),
+                "lights[0].tracked_marker.id", "world's markers");
+    expectError(lightsScene(R"({"name": "a", "type": "point"}, {"name": "a", "type": "point"})"), "lights[1].name", "twice");
+    expectError(lightsScene("", R"(, "compositing": {"mode": "darken_restore", "darken": 1.5})"), "compositing.darken", "[0, 1]");
+    expectError(lightsScene("", R"(, "compositing": {"mode": "multiply"})"), "compositing.mode", "multiply");
+    expectError(lightsScene("", R"(, "shadows": {"volumes": "zpass"})"), "shadows.volumes", "zpass");
+    expectError(lightsScene("", R"(, "fire": [{"name": "f", "particles": 8, "groups": 9}])"), "fire[0].groups", "more groups");
 }
 
 TEST(SceneFile, RelativePathsAreRelativeToTheSceneFile) {
