@@ -245,6 +245,35 @@ TEST(PhantomHmdScene, TheFlashlightFollowsItsTrackedMarker) {
     }
 }
 
+// The lit demo scene (a lamp, a spot, a campfire's particle lights, darken/restore, a shadow
+// budget of 2 over 10 lights) through the whole graph under synchronization validation: every
+// frame's recording is checked, the graph is rebuilt per frame without a recompile, and off the
+// table every pixel is F x D.
+TEST(PhantomHmdScene, TheLitDemoRunsValidated) {
+    const fs::path dir = freshDirectory("scene-lit");
+    demoScene(dir);
+    fs::copy_file(kScenes / "lit_demo.json", dir / "lit_demo.json", fs::copy_options::overwrite_existing);
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene lit_demo.json --frames 4", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("graph recompiled 0 time(s)"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("fire campfire: 1024 particles in 8 lights"), std::string::npos) << run.output;
+    const cv::Mat output = readOutput(dir / "phantom-out" / "frame.png");
+    const cv::Mat camera = demoFrame(3);
+    const cv::Mat offTable = ~hullMask(projectedModel(dir / "table.obj", 3), 3);
+    cv::Mat expected(camera.size(), CV_8UC3);
+    for (int y = 0; y < camera.rows; ++y) {
+        for (int x = 0; x < camera.cols; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                const double e = camera.at<cv::Vec3b>(y, x)[c] / 255.0;
+                const double linear = 0.4 * (e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4));
+                const double encoded = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+                expected.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uint8_t>(encoded * 255.0 + 0.5);
+            }
+        }
+    }
+    EXPECT_LE(largestDifference(output, expected, offTable), 1);
+}
+
 TEST(PhantomHmdScene, ALostTrackHidesVirtualContent) {
     const fs::path dir = freshDirectory("scene-lost");
     demoScene(dir, [](json& scene) { scene["tracking"]["hold_frames"] = 1; });
