@@ -26,3 +26,7 @@ target_link_libraries(phantom_fire_bench PRIVATE phantom_passes phantom_referenc
 
 add_executable(phantom_lighting_bench lighting_bench.cpp)
 target_link_libraries(phantom_lighting_bench PRIVATE phantom_passes phantom_scene phantom_track phantom_reference)
+
+add_executable(phantom_table_plot table_plot.cpp svg_plot.cpp)
+target_include_directories(phantom_table_plot PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_table_plot PRIVATE CLI11::CLI11)
