@@ -6,6 +6,7 @@
 // The undistortion uses OpenCV's reference calibration of its chessboard set (tests/data/calib),
 // its camera matrix scaled to each size: a realistic remap table, not a calibration of that size.
 // Usage: phantom_camera_upload_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
+#include "bench/gpu_bench_main.h"
 #include "engine/track/calibration.h"
 #include "engine/track/undistort_map.h"
 #include "passes/camera_linearize.h"
@@ -100,17 +101,7 @@ Figures measure(vk::Context& context, uint32_t width, uint32_t height, passes::C
 }  // namespace
 
 int main(int argc, char** argv) {
-    vk::ContextOptions options;
-    options.applicationName = "phantom_camera_upload_bench";
-    options.validate = vk::validationRequestedByEnvironment();
-    if (argc == 3 && std::string(argv[1]) == "--device") {
-        options.device = argv[2];
-    } else if (argc != 1) {
-        std::fprintf(stderr, "usage: phantom_camera_upload_bench [--device NAME_OR_INDEX]\n");
-        return 2;
-    }
-    try {
-        vk::Context context(options);
+    return phantom::bench::runGpuBench(argc, argv, "phantom_camera_upload_bench", [](vk::Context& context) {
         const track::Calibration reference =
             track::readCalibration(std::string(PHANTOM_BENCH_DATA) + "/calib/left_intrinsics.yml");
         std::printf("# Camera upload pass\n\nDevice: %s. Median of %d frames (%d in flight) after %d warm-up frames; "
@@ -134,14 +125,5 @@ int main(int argc, char** argv) {
                             f.uploadMs + f.convertMs);
             }
         }
-        if (context.validationMessageCount() > 0) {
-            std::fprintf(stderr, "phantom_camera_upload_bench: %zu validation message(s)\n",
-                         context.validationMessageCount());
-            return 1;
-        }
-    } catch (const std::exception& error) {
-        std::fprintf(stderr, "phantom_camera_upload_bench: %s\n", error.what());
-        return 1;
-    }
-    return 0;
+    });
 }

@@ -5,6 +5,7 @@
 // as lights (K = N, the reference): relative RMS over a 24 x 24 grid under the fire, computed on the
 // CPU in double from the read-back particles and lights of one more frame.
 // Prints markdown.  Usage: phantom_fire_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
+#include "bench/gpu_bench_main.h"
 #include "engine/graph/execute.h"
 #include "engine/reference/fire_reference.h"
 #include "passes/fire_groups.h"
@@ -159,17 +160,7 @@ void table(vk::Context& context, uint32_t particles) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    vk::ContextOptions options;
-    options.applicationName = "phantom_fire_bench";
-    options.validate = vk::validationRequestedByEnvironment();
-    if (argc == 3 && std::string(argv[1]) == "--device") {
-        options.device = argv[2];
-    } else if (argc != 1) {
-        std::fprintf(stderr, "usage: phantom_fire_bench [--device NAME_OR_INDEX]\n");
-        return 2;
-    }
-    try {
-        vk::Context context(options);
+    return phantom::bench::runGpuBench(argc, argv, "phantom_fire_bench", [](vk::Context& context) {
         std::printf("# Virtual fire: groups K against error against time\n\nDevice: %s. Simulation: fire_particles; "
                     "grouping: fire_group_partial + fire_group_reduce (K = N: fire_particle_lights). Median of %d frames "
                     "(%d in flight) after %d warm-up frames, executor per-pass timestamps. Error: the irradiance of a "
@@ -177,9 +168,5 @@ int main(int argc, char** argv) {
                     "CPU double from the GPU's particles and lights.\n",
                     context.deviceName().c_str(), kMeasuredFrames, kFramesInFlight, kWarmupFrames);
         for (uint32_t particles : {4096u, 65536u}) table(context, particles);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "phantom_fire_bench: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+    });
 }

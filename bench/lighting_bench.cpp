@@ -8,6 +8,7 @@
 // light shadowed (engine/reference/light_reference), so a budget below the light count shows the
 // error of the unshadowed lights. Prints markdown.
 // Usage: phantom_lighting_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
+#include "bench/gpu_bench_main.h"
 #include "engine/graph/execute.h"
 #include "engine/reference/light_reference.h"
 #include "engine/scene/shadow_caster.h"
@@ -306,17 +307,7 @@ Figures measure(vk::Context& context, const Config& config) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    vk::ContextOptions options;
-    options.applicationName = "phantom_lighting_bench";
-    options.validate = vk::validationRequestedByEnvironment();
-    if (argc == 3 && std::string(argv[1]) == "--device") {
-        options.device = argv[2];
-    } else if (argc != 1) {
-        std::fprintf(stderr, "usage: phantom_lighting_bench [--device NAME_OR_INDEX]\n");
-        return 2;
-    }
-    try {
-        vk::Context context(options);
+    return phantom::bench::runGpuBench(argc, argv, "phantom_lighting_bench", [](vk::Context& context) {
         std::printf("# Virtual lights: the mixed-reality lighting sequence\n\nDevice: %s. A phantom floor and box, a "
                     "virtual sphere (2.2k triangles), point lights in a ring; the whole sequence of "
                     "passes/mixed_reality_lighting (S, lit objects, shadow volumes, composite). GPU frame: the sum of "
@@ -338,13 +329,5 @@ int main(int argc, char** argv) {
             std::printf("| %zu | %.3f | %d | %.2f%% |\n", budget, f.frameMs, f.maxLevels, 100.0 * f.overOneLevel);
             std::fflush(stdout);
         }
-        if (context.validationMessageCount() > 0) {
-            std::fprintf(stderr, "phantom_lighting_bench: %zu validation message(s)\n", context.validationMessageCount());
-            return 1;
-        }
-    } catch (const std::exception& error) {
-        std::fprintf(stderr, "phantom_lighting_bench: %s\n", error.what());
-        return 1;
-    }
-    return 0;
+    });
 }

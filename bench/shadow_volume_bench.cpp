@@ -5,6 +5,7 @@
 // number of lights, the light scissor off/on (lights with a finite range), and resolution.
 // Prints markdown.
 // Usage: phantom_shadow_volume_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
+#include "bench/gpu_bench_main.h"
 #include "engine/graph/execute.h"
 #include "engine/scene/shadow_caster.h"
 #include "engine/track/camera_projection.h"
@@ -242,17 +243,7 @@ void row(vk::Context& context, const Config& config) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    vk::ContextOptions options;
-    options.applicationName = "phantom_shadow_volume_bench";
-    options.validate = vk::validationRequestedByEnvironment();
-    if (argc == 3 && std::string(argv[1]) == "--device") {
-        options.device = argv[2];
-    } else if (argc != 1) {
-        std::fprintf(stderr, "usage: phantom_shadow_volume_bench [--device NAME_OR_INDEX]\n");
-        return 2;
-    }
-    try {
-        vk::Context context(options);
+    return phantom::bench::runGpuBench(argc, argv, "phantom_shadow_volume_bench", [](vk::Context& context) {
         std::printf("# Stencil shadow volumes\n\nDevice: %s. A UV sphere over a floor (both cast), point lights in a "
                     "ring above it. Median of %d frames (%d in flight) after %d warm-up frames; GPU times from the "
                     "executor's per-pass timestamps (silhouettes: reset + compute per light and occluder).\n\n",
@@ -277,13 +268,5 @@ int main(int argc, char** argv) {
                 row(context, {50, 100, 1, mode, 0.0f, w, h});
             }
         }
-        if (context.validationMessageCount() > 0) {
-            std::fprintf(stderr, "phantom_shadow_volume_bench: %zu validation message(s)\n", context.validationMessageCount());
-            return 1;
-        }
-    } catch (const std::exception& error) {
-        std::fprintf(stderr, "phantom_shadow_volume_bench: %s\n", error.what());
-        return 1;
-    }
-    return 0;
+    });
 }
