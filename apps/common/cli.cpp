@@ -16,6 +16,24 @@ void addDeviceOptions(CLI::App& app, DeviceOptions& options) {
                  "(also PHANTOM_VALIDATE=1)");
 }
 
+vk::ContextOptions contextOptions(const DeviceOptions& options, const std::string& applicationName) {
+    vk::ContextOptions context;
+    context.validate = options.validate || vk::validationRequestedByEnvironment();
+    context.device = options.device;
+    context.applicationName = applicationName;
+    return context;
+}
+
+void reportDevice(const vk::Context& context) {
+    std::printf("device: %s%s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "");
+}
+
+int validationVerdict(const vk::Context& context, const std::string& program) {
+    if (context.validationMessageCount() == 0) return 0;
+    std::fprintf(stderr, "%s: %zu validation message(s); failing the run\n", program.c_str(), context.validationMessageCount());
+    return kExitRuntimeFailure;
+}
+
 int runMain(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
     try {
         app.parse(argc, argv);

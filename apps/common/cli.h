@@ -2,6 +2,8 @@
 // message naming the input and the problem, 2 usage error) and the Vulkan device options.
 #pragma once
 
+#include "engine/vk/context.h"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -18,6 +20,13 @@ struct DeviceOptions {
 };
 
 void addDeviceOptions(CLI::App& app, DeviceOptions& options);
+
+// The program's Vulkan context options: --device, and validation from --validate or PHANTOM_VALIDATE=1.
+vk::ContextOptions contextOptions(const DeviceOptions& options, const std::string& applicationName);
+// Prints the device a run is on, and whether validation is on.
+void reportDevice(const vk::Context& context);
+// kExitRuntimeFailure, with the count on stderr, when validation reported anything; else 0.
+int validationVerdict(const vk::Context& context, const std::string& program);
 
 // Parses, then runs `body`, mapping parse errors to exit 2 and exceptions (a lost device, a bad
 // input, a validation message) to exit 1 with the message on stderr.

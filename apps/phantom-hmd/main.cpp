@@ -74,12 +74,8 @@ void writeOutputImages(const std::filesystem::path& directory, const apps::DemoS
 }
 
 int run(const Options& options, const apps::DemoSize& size) {
-    vk::ContextOptions contextOptions;
-    contextOptions.validate = options.device.validate || vk::validationRequestedByEnvironment();
-    contextOptions.device = options.device.device;
-    contextOptions.applicationName = "phantom-hmd";
-    vk::Context context(contextOptions);
-    std::printf("device: %s%s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "");
+    vk::Context context(apps::contextOptions(options.device, "phantom-hmd"));
+    apps::reportDevice(context);
 
     apps::DemoFrame demo(context, size, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
@@ -110,10 +106,7 @@ int run(const Options& options, const apps::DemoSize& size) {
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
         std::printf("stats written to %s\n", options.stats.c_str());
     }
-    if (context.validationMessageCount() > 0) {
-        std::fprintf(stderr, "phantom-hmd: %zu validation message(s); failing the run\n", context.validationMessageCount());
-        return apps::kExitRuntimeFailure;
-    }
+    if (const int failed = apps::validationVerdict(context, "phantom-hmd")) return failed;
     return 0;
 }
 

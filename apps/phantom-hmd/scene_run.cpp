@@ -139,12 +139,8 @@ int runScene(const SceneRunOptions& options) {
     const SceneAssets assets = loadSceneAssets(scene, source->frameSize());
     report(scene, assets, input);
 
-    vk::ContextOptions contextOptions;
-    contextOptions.validate = options.device.validate || vk::validationRequestedByEnvironment();
-    contextOptions.device = options.device.device;
-    contextOptions.applicationName = "phantom-hmd";
-    vk::Context context(contextOptions);
-    std::printf("device: %s%s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "");
+    vk::Context context(contextOptions(options.device, "phantom-hmd"));
+    reportDevice(context);
 
     SceneFrame frame(context, assets, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
@@ -205,10 +201,7 @@ int runScene(const SceneRunOptions& options) {
                 static_cast<unsigned long>(tracked), static_cast<unsigned long>(statusCounts[track::TrackingStatus::Held]),
                 static_cast<unsigned long>(statusCounts[track::TrackingStatus::Lost]),
                 static_cast<unsigned long>(capture.dropped()));
-    if (context.validationMessageCount() > 0) {
-        std::fprintf(stderr, "phantom-hmd: %zu validation message(s); failing the run\n", context.validationMessageCount());
-        return kExitRuntimeFailure;
-    }
+    if (const int failed = validationVerdict(context, "phantom-hmd")) return failed;
     if (rendered > 0 && tracked == 0) {
         std::fprintf(stderr, "phantom-hmd: input '%s': no marker of the scene (ids", input.c_str());
         for (const track::MappedTag& tag : assets.markers) std::fprintf(stderr, " %d", tag.id);
