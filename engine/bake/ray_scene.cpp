@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace phantom::bake {
 
@@ -34,6 +35,11 @@ RayScene::RayScene(const std::vector<const scene::Mesh*>& meshes) {
         rtcReleaseGeometry(geometry);
     }
     rtcCommitScene(scene_);
+    for (auto [width, property] : {std::pair{4u, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED},
+                                   std::pair{8u, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED},
+                                   std::pair{16u, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED}}) {
+        if (rtcGetDeviceProperty(device_, property) != 0) packetWidths_.push_back(width);
+    }
     const glm::vec3 d = hi - lo;
     scale_ = std::max(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), std::numeric_limits<float>::min());
 }
@@ -58,6 +64,59 @@ bool RayScene::occluded(const glm::vec3& origin, const glm::vec3& direction, flo
     ray.mask = 0xffffffffu;
     rtcOccluded1(scene_, &context, &ray);
     return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
+
+namespace {
+
+// One packet type and its trace call per width; Embree wants packets aligned to their width.
+template <typename Packet, void (*trace)(const int*, RTCScene, RTCIntersectContext*, Packet*), int width>
+void occludedPackets(RTCScene scene, const glm::vec3& origin, std::span<const glm::vec3> directions, float near,
+                     float far, std::span<uint8_t> blocked) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) Packet packet;
+    alignas(64) int valid[width];
+    for (size_t begin = 0; begin < directions.size(); begin += width) {
+        const size_t count = std::min<size_t>(width, directions.size() - begin);
+        for (size_t k = 0; k < width; ++k) {
+            // Lanes past the end repeat the last ray, masked off, so no lane holds garbage.
+            const glm::vec3& d = directions[begin + std::min(k, count - 1)];
+            valid[k] = k < count ? -1 : 0;
+            packet.org_x[k] = origin.x;
+            packet.org_y[k] = origin.y;
+            packet.org_z[k] = origin.z;
+            packet.dir_x[k] = d.x;
+            packet.dir_y[k] = d.y;
+            packet.dir_z[k] = d.z;
+            packet.tnear[k] = near;
+            packet.tfar[k] = far;
+            packet.time[k] = 0.0f;
+            packet.mask[k] = 0xffffffffu;
+            packet.id[k] = 0;
+            packet.flags[k] = 0;
+        }
+        trace(valid, scene, &context, &packet);
+        for (size_t k = 0; k < count; ++k) blocked[begin + k] = packet.tfar[k] < 0.0f ? 1 : 0;
+    }
+}
+
+}  // namespace
+
+void RayScene::occludedFrom(const glm::vec3& origin, std::span<const glm::vec3> directions, float near, float far,
+                            std::span<uint8_t> blocked, unsigned width) const {
+    if (blocked.size() < directions.size()) throw std::invalid_argument("occludedFrom: fewer results than rays");
+    if (width == 0) width = packetWidths_.back();
+    if (std::find(packetWidths_.begin(), packetWidths_.end(), width) == packetWidths_.end()) {
+        throw std::invalid_argument("Embree does not trace packets of " + std::to_string(width) + " rays on this CPU");
+    }
+    switch (width) {
+        case 4: return occludedPackets<RTCRay4, rtcOccluded4, 4>(scene_, origin, directions, near, far, blocked);
+        case 8: return occludedPackets<RTCRay8, rtcOccluded8, 8>(scene_, origin, directions, near, far, blocked);
+        case 16: return occludedPackets<RTCRay16, rtcOccluded16, 16>(scene_, origin, directions, near, far, blocked);
+        default:
+            for (size_t i = 0; i < directions.size(); ++i) blocked[i] = occluded(origin, directions[i], near, far) ? 1 : 0;
+    }
 }
 
 std::optional<Hit> RayScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float near) const {

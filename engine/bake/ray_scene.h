@@ -8,7 +8,9 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace phantom::bake {
@@ -28,6 +30,13 @@ public:
     RayScene& operator=(const RayScene&) = delete;
 
     bool occluded(const glm::vec3& origin, const glm::vec3& direction, float near, float far) const;
+    // Occlusion of rays that share `origin` (the samples of one vertex), traced as packets of
+    // `width` rays (0: the widest this CPU traces natively) in the order given, so callers order
+    // the directions to keep each packet coherent. The same rays as occluded(), in fewer traversals.
+    void occludedFrom(const glm::vec3& origin, std::span<const glm::vec3> directions, float near, float far,
+                      std::span<uint8_t> blocked, unsigned width = 0) const;
+    // The packet widths (1, 4, 8, 16) that Embree traces natively on this CPU, narrowest first.
+    const std::vector<unsigned>& packetWidths() const { return packetWidths_; }
     std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float near) const;
     // The diagonal of the bounding box of every mesh: the scale that ray offsets follow.
     float sceneScale() const { return scale_; }
@@ -36,6 +45,7 @@ private:
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     float scale_ = 1.0f;
+    std::vector<unsigned> packetWidths_{1};
 };
 
 }  // namespace phantom::bake

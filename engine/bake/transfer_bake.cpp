@@ -34,27 +34,60 @@ uint64_t vertexSeed(uint64_t seed, size_t vertex, uint32_t pass) {
     return g.next();
 }
 
-// Directions on the hemisphere around `normal`, uniform in solid angle, each standing for 2 pi / N.
-std::vector<glm::dvec3> hemisphereDirections(const glm::dvec3& normal, const BakeOptions& options, Generator& g) {
+// Samples are traced in tiles of kTile x kTile cells of the (cos theta, phi) sample grid: rays of
+// one tile point within a few degrees of each other, so a packet of them traverses the same nodes.
+constexpr uint32_t kTile = 4;
+
+// Directions on the hemisphere around `normal`, uniform in solid angle, each standing for 2 pi / N,
+// with the tile of the grid each falls in.
+struct HemisphereSamples {
+    std::vector<glm::dvec3> directions;
+    std::vector<uint32_t> tiles;
+    uint32_t tileCount = 0;
+};
+
+HemisphereSamples hemisphereDirections(const glm::dvec3& normal, const BakeOptions& options, Generator& g) {
     const glm::dvec3 helper = std::abs(normal.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     glm::dvec3 t = glm::dvec3(helper.y * normal.z - helper.z * normal.y, helper.z * normal.x - helper.x * normal.z,
                               helper.x * normal.y - helper.y * normal.x);
     t /= std::sqrt(t.x * t.x + t.y * t.y + t.z * t.z);
     const glm::dvec3 b{normal.y * t.z - normal.z * t.y, normal.z * t.x - normal.x * t.z, normal.x * t.y - normal.y * t.x};
-    std::vector<glm::dvec3> directions;
-    auto add = [&](double u1, double u2) {
+    const auto side = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(options.samples))));
+    const uint32_t tilesAcross = (side + kTile - 1) / kTile;
+    HemisphereSamples samples;
+    samples.tileCount = tilesAcross * tilesAcross;
+    auto add = [&](double u1, double u2, uint32_t cellZ, uint32_t cellPhi) {
         const double z = u1, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * kPi * u2;
-        directions.push_back(t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + normal * z);
+        samples.directions.push_back(t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + normal * z);
+        samples.tiles.push_back(cellZ / kTile * tilesAcross + cellPhi / kTile);
     };
+    // The phi variate is drawn before the z one: the order earlier bakes (GCC, which evaluates call
+    // arguments right to left) used, so files stay the same and no longer depend on the compiler.
     if (options.sampler == Sampler::Stratified) {
-        const auto side = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(options.samples))));
         for (uint32_t i = 0; i < side; ++i) {
-            for (uint32_t j = 0; j < side; ++j) add((i + g.uniform()) / side, (j + g.uniform()) / side);
+            for (uint32_t j = 0; j < side; ++j) {
+                const double u2 = (j + g.uniform()) / side;
+                add((i + g.uniform()) / side, u2, i, j);
+            }
         }
     } else {
-        for (uint32_t i = 0; i < options.samples; ++i) add(g.uniform(), g.uniform());
+        auto cell = [&](double u) { return std::min(side - 1, static_cast<uint32_t>(u * side)); };
+        for (uint32_t i = 0; i < options.samples; ++i) {
+            const double u2 = g.uniform(), u1 = g.uniform();
+            add(u1, u2, cell(u1), cell(u2));
+        }
     }
-    return directions;
+    return samples;
+}
+
+// The sample indices grouped by tile (a stable counting sort): the order in which rays are traced.
+std::vector<uint32_t> traceOrder(const HemisphereSamples& samples) {
+    std::vector<uint32_t> start(samples.tileCount + 1, 0);
+    for (uint32_t tile : samples.tiles) ++start[tile + 1];
+    for (uint32_t k = 0; k < samples.tileCount; ++k) start[k + 1] += start[k];
+    std::vector<uint32_t> order(samples.tiles.size());
+    for (uint32_t i = 0; i < samples.tiles.size(); ++i) order[start[samples.tiles[i]]++] = i;
+    return order;
 }
 
 template <typename PerVertex>
@@ -116,21 +149,35 @@ VertexFrame frameOf(const scene::Mesh& mesh, size_t v, float sceneScale) {
     return {normal, p + glm::vec3(normal) * rayOffset(p, sceneScale), defined};
 }
 
-// T^0: the clamped cosine, times visibility unless unshadowed.
+// Which of a vertex's directions are blocked, traced as coherent packets; indexed like `directions`.
+std::vector<uint8_t> blockedDirections(const VertexFrame& frame, const HemisphereSamples& samples, const RayScene& scene) {
+    const std::vector<uint32_t> order = traceOrder(samples);
+    std::vector<glm::vec3> traced(order.size());
+    for (size_t k = 0; k < order.size(); ++k) traced[k] = glm::vec3(samples.directions[order[k]]);
+    std::vector<uint8_t> tracedBlocked(order.size()), blocked(order.size());
+    scene.occludedFrom(frame.origin, traced, 0.0f, std::numeric_limits<float>::infinity(), tracedBlocked);
+    for (size_t k = 0; k < order.size(); ++k) blocked[order[k]] = tracedBlocked[k];
+    return blocked;
+}
+
+// T^0: the clamped cosine, times visibility unless unshadowed. Visibility is traced first, the sum
+// then runs in sample order, so the result does not depend on how the rays were grouped.
 void directTransfer(const scene::Mesh& mesh, size_t v, const RayScene& scene, const BakeOptions& options, double* out,
                     uint64_t& rays) {
     const VertexFrame frame = frameOf(mesh, v, scene.sceneScale());
     if (!frame.defined) return;
     Generator g{vertexSeed(options.seed, v, 0)};
-    const std::vector<glm::dvec3> directions = hemisphereDirections(frame.normal, options, g);
+    const HemisphereSamples samples = hemisphereDirections(frame.normal, options, g);
+    const std::vector<glm::dvec3>& directions = samples.directions;
+    const bool shadowed = options.transfer != TransferKind::Unshadowed;
+    const std::vector<uint8_t> blocked = shadowed ? blockedDirections(frame, samples, scene) : std::vector<uint8_t>();
+    if (shadowed) rays += directions.size();
     const double weight = 2 * kPi / static_cast<double>(directions.size());
     const size_t coefficients = sh::coefficientCount(options.order);
     std::array<double, sh::coefficientCount(sh::kMaxBands)> y{};
-    for (const glm::dvec3& s : directions) {
-        if (options.transfer != TransferKind::Unshadowed) {
-            ++rays;
-            if (scene.occluded(frame.origin, glm::vec3(s), 0.0f, std::numeric_limits<float>::infinity())) continue;
-        }
+    for (size_t i = 0; i < directions.size(); ++i) {
+        if (shadowed && blocked[i]) continue;
+        const glm::dvec3& s = directions[i];
         const double cosine = frame.normal.x * s.x + frame.normal.y * s.y + frame.normal.z * s.z;
         sh::evaluateBasis(options.order, s, y);
         for (size_t c = 0; c < coefficients; ++c) out[c] += cosine * weight * y[c];
@@ -144,7 +191,7 @@ void bouncedTransfer(const scene::Mesh& mesh, size_t v, uint32_t bounce, const R
     const VertexFrame frame = frameOf(mesh, v, scene.sceneScale());
     if (!frame.defined) return;
     Generator g{vertexSeed(options.seed, v, bounce)};
-    const std::vector<glm::dvec3> directions = hemisphereDirections(frame.normal, options, g);
+    const std::vector<glm::dvec3> directions = hemisphereDirections(frame.normal, options, g).directions;
     const double weight = 2 * kPi / static_cast<double>(directions.size());
     const size_t coefficients = sh::coefficientCount(options.order);
     for (const glm::dvec3& s : directions) {
@@ -164,6 +211,16 @@ void bouncedTransfer(const scene::Mesh& mesh, size_t v, uint32_t bounce, const R
 }
 
 }  // namespace
+
+VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options) {
+    const VertexFrame frame = frameOf(receiver, v, sceneScale);
+    VertexRays rays{frame.origin, {}};
+    if (!frame.defined) return rays;
+    Generator g{vertexSeed(options.seed, v, 0)};
+    const HemisphereSamples samples = hemisphereDirections(frame.normal, options, g);
+    for (uint32_t i : traceOrder(samples)) rays.directions.emplace_back(samples.directions[i]);
+    return rays;
+}
 
 std::vector<float> bakeTransfer(const scene::Mesh& receiver, const std::vector<const scene::Mesh*>& occluders,
                                 const BakeOptions& options, size_t first, size_t count, BakeProgress* progress) {

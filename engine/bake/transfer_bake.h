@@ -49,6 +49,15 @@ struct BakeProgress {
 std::vector<float> bakeTransfer(const scene::Mesh& receiver, const std::vector<const scene::Mesh*>& occluders,
                                 const BakeOptions& options, size_t first, size_t count, BakeProgress* progress = nullptr);
 
+// The shadow rays the bake traces for vertex `v` of `receiver`, in the order it traces them (tiles of
+// the sample grid, so that each packet is coherent): for benches and tests that trace the same rays
+// another way. No directions where the vertex has no normal.
+struct VertexRays {
+    glm::vec3 origin{0.0f};
+    std::vector<glm::vec3> directions;
+};
+VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options);
+
 // The ray origin offset that keeps surfaces from shadowing themselves: proportional to the scene
 // scale (so 1 cm and 1 km scenes behave alike) and never below float resolution at the point.
 float rayOffset(const glm::vec3& position, float sceneScale);
