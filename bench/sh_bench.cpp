@@ -1,7 +1,9 @@
-// Environment-lighting speed (Google Benchmark): bake throughput in rays per second against
-// Embree's raw occlusion throughput on the same rays (the limit on this machine), for the bunny at
-// 256, 1024 and 4096 samples per vertex; projection of a 1024x512 probe on the CPU (double) and on
-// the local Vulkan device (lavapipe here).
+// Environment-lighting speed (Google Benchmark): the shadowed bake against a raw Embree
+// rtcOccluded1 loop over the same rays (the single-ray limit) and against the same rays traced as
+// packets, measured back to back in each iteration so that the ratios hold on a shared machine; for
+// the bunny of tests/data and any mesh given as `--bake-mesh PATH`, 1 and 2 threads, 1024 samples (the
+// bunny also 256 and 4096); projection of a 1024x512 probe on the CPU (double) and on the local
+// Vulkan device (lavapipe here).
 #include "engine/bake/ray_scene.h"
 #include "engine/bake/transfer_bake.h"
 #include "engine/graph/execute.h"
@@ -10,69 +12,112 @@
 #include "passes/sh_projection.h"
 
 #include <benchmark/benchmark.h>
-#include <glm/geometric.hpp>
 
-#include <cmath>
-#include <numbers>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
 using namespace phantom;
 
-const scene::Mesh& bunny() {
-    static const scene::Mesh mesh = scene::loadMesh(PHANTOM_BENCH_DATA "/meshes/probulator_bunny.obj");
-    return mesh;
+template <typename PerVertex>
+void forEachVertex(size_t count, unsigned threads, PerVertex&& work) {
+    std::atomic<size_t> next{0};
+    auto run = [&] {
+        for (size_t begin; (begin = next.fetch_add(16)) < count;) {
+            for (size_t v = begin; v < std::min(count, begin + 16); ++v) work(v);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned w = 1; w < threads; ++w) pool.emplace_back(run);
+    run();
+    for (std::thread& t : pool) t.join();
 }
 
-void BM_BakeShadowed(benchmark::State& state) {
+template <typename Work>
+double seconds(Work&& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Rays per second of three ways over the bake's own shadow rays: the bake itself (visibility as
+// packets, then the SH sum), those rays one by one through rtcOccluded1 and nothing else, and the
+// same rays as packets and nothing else.
+void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t samples, unsigned threads) {
     bake::BakeOptions options;
-    options.samples = static_cast<uint32_t>(state.range(0));
-    options.threads = 1;
-    uint64_t rays = 0;
-    for (auto _ : state) {
-        bake::BakeProgress progress;
-        benchmark::DoNotOptimize(bake::bakeTransfer(bunny(), {&bunny()}, options, 0, bunny().positions.size(), &progress));
-        rays += progress.rays.load();
-    }
-    state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_BakeShadowed)->Arg(256)->Arg(1024)->Arg(4096)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-// The same rays as the bake (origin offset along the normal, directions over the hemisphere),
-// cast with nothing else: no SH evaluation, no accumulation.
-void BM_EmbreeRawOcclusion(benchmark::State& state) {
-    const scene::Mesh& mesh = bunny();
+    options.samples = samples;
+    options.threads = threads;
     const bake::RayScene scene({&mesh});
-    const auto samples = static_cast<uint32_t>(state.range(0));
-    const auto side = static_cast<uint32_t>(std::ceil(std::sqrt(samples)));
-    std::vector<glm::vec3> origins, directions;
-    for (size_t v = 0; v < mesh.positions.size(); ++v) {
-        origins.push_back(mesh.positions[v] + mesh.normals[v] * bake::rayOffset(mesh.positions[v], scene.sceneScale()));
+    std::vector<bake::VertexRays> rays(mesh.positions.size());
+    uint64_t rayCount = 0;
+    for (size_t v = 0; v < rays.size(); ++v) {
+        rays[v] = bake::shadowRays(mesh, v, scene.sceneScale(), options);
+        rayCount += rays[v].directions.size();
     }
-    for (uint32_t i = 0; i < side; ++i) {
-        for (uint32_t j = 0; j < side; ++j) {
-            const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(side), r = std::sqrt(1 - z * z);
-            const float phi = 2 * std::numbers::pi_v<float> * (static_cast<float>(j) + 0.5f) / static_cast<float>(side);
-            directions.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
-        }
-    }
-    uint64_t rays = 0, blocked = 0;
+    const float far = std::numeric_limits<float>::infinity();
+    std::vector<uint64_t> blockedSingle(rays.size()), blockedPacket(rays.size());
+    double bakeTime = 0, singleTime = 0, packetTime = 0;
+    uint64_t bakeRays = 0;
     for (auto _ : state) {
-        for (size_t v = 0; v < mesh.positions.size(); ++v) {
-            const glm::vec3 n = mesh.normals[v];
-            const glm::vec3 helper = std::abs(n.x) < 0.6f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-            const glm::vec3 t = glm::normalize(glm::cross(helper, n)), b = glm::cross(n, t);
-            for (const glm::vec3& d : directions) {
-                blocked += scene.occluded(origins[v], t * d.x + b * d.y + n * d.z, 0.0f, 1e30f) ? 1 : 0;
-            }
-            rays += directions.size();
+        const double bakeSeconds = seconds([&] {
+            bake::BakeProgress progress;
+            benchmark::DoNotOptimize(bake::bakeTransfer(mesh, {&mesh}, options, 0, mesh.positions.size(), &progress));
+            bakeRays += progress.rays.load();
+        });
+        const double singleSeconds = seconds([&] {
+            forEachVertex(rays.size(), threads, [&](size_t v) {
+                uint64_t blocked = 0;
+                for (const glm::vec3& d : rays[v].directions) blocked += scene.occluded(rays[v].origin, d, 0.0f, far) ? 1 : 0;
+                blockedSingle[v] = blocked;
+            });
+        });
+        const double packetSeconds = seconds([&] {
+            forEachVertex(rays.size(), threads, [&](size_t v) {
+                std::vector<uint8_t> blocked(rays[v].directions.size());
+                scene.occludedFrom(rays[v].origin, rays[v].directions, 0.0f, far, blocked);
+                uint64_t sum = 0;
+                for (uint8_t b : blocked) sum += b;
+                blockedPacket[v] = sum;
+            });
+        });
+        bakeTime += bakeSeconds;
+        singleTime += singleSeconds;
+        packetTime += packetSeconds;
+        state.SetIterationTime(bakeSeconds + singleSeconds + packetSeconds);
+    }
+    if (blockedSingle != blockedPacket) state.SkipWithError("packets and single rays disagree on the blocked rays");
+    const auto iterations = static_cast<double>(state.iterations());
+    const double raw = static_cast<double>(rayCount) * iterations / singleTime;
+    state.counters["raw1_Mrays_s"] = raw * 1e-6;
+    state.counters["packet_Mrays_s"] = static_cast<double>(rayCount) * iterations / packetTime * 1e-6;
+    state.counters["bake_Mrays_s"] = static_cast<double>(bakeRays) / bakeTime * 1e-6;
+    state.counters["packet_vs_raw1"] = static_cast<double>(rayCount) * iterations / packetTime / raw;
+    state.counters["bake_vs_raw1"] = static_cast<double>(bakeRays) / bakeTime / raw;
+    state.counters["packet_width"] = scene.packetWidths().back();
+}
+
+void registerBakeBenchmarks(const std::string& path, const std::vector<uint32_t>& sampleCounts) {
+    auto mesh = std::make_shared<scene::Mesh>(scene::loadMesh(path));
+    const std::string name = std::filesystem::path(path).stem().string();
+    for (uint32_t samples : sampleCounts) {
+        for (unsigned threads : {1u, 2u}) {
+            const std::string label = "BM_BakeAgainstRaw/" + name + "/samples:" + std::to_string(samples) +
+                                      "/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(label.c_str(), [mesh, samples, threads](benchmark::State& state) {
+                bakeAgainstRaw(state, *mesh, samples, threads);
+            })->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
         }
     }
-    benchmark::DoNotOptimize(blocked);
-    state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_EmbreeRawOcclusion)->Arg(256)->Arg(1024)->Arg(4096)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 const sh::Probe& kerner() {
     static const sh::Probe probe = sh::loadProbe(PHANTOM_BENCH_DATA "/hdr/openexr_KernerEnvLatLong.exr");
@@ -132,4 +177,22 @@ BENCHMARK(BM_ProjectProbeGpu)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond)->Us
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    std::vector<char*> rest{argv[0]};
+    std::vector<std::string> meshes;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--bake-mesh") == 0 && i + 1 < argc) {
+            meshes.emplace_back(argv[++i]);
+        } else {
+            rest.push_back(argv[i]);
+        }
+    }
+    registerBakeBenchmarks(PHANTOM_BENCH_DATA "/meshes/probulator_bunny.obj", {256, 1024, 4096});
+    for (const std::string& mesh : meshes) registerBakeBenchmarks(mesh, {1024});
+    int restCount = static_cast<int>(rest.size());
+    benchmark::Initialize(&restCount, rest.data());
+    if (benchmark::ReportUnrecognizedArguments(restCount, rest.data())) return 2;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -52,6 +52,7 @@ add_executable(phantom_bake_tests
   bake/transfer_test.cpp)
 target_include_directories(phantom_bake_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_bake_tests PRIVATE phantom_bake phantom_reference GTest::gtest_main)
+target_compile_definitions(phantom_bake_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_bake_tests DISCOVERY_TIMEOUT 60)
 
 # Calibration and AprilTag detection against real photos (tests/data/apriltag, tests/data/calib).

@@ -1,5 +1,6 @@
 // The transfer bake against analytic integrals and a brute-force Embree integral, its Monte Carlo
-// convergence, determinism, scale robustness, and bad geometry.
+// convergence, determinism, scale robustness, and bad geometry; its packet tracing against Embree's
+// single-ray path on the same rays.
 #include "engine/bake/ray_scene.h"
 #include "engine/bake/transfer_bake.h"
 #include "engine/reference/transfer_reference.h"
@@ -7,10 +8,14 @@
 #include "engine/sh/irradiance.h"
 #include "tests/bake/test_meshes.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <string>
 
 namespace phantom::bake {
 namespace {
@@ -198,6 +203,115 @@ TEST(TransferBake, BadOptionsAreRefused) {
     EXPECT_THROW(bakeTransfer(plane, {}, options(TransferKind::Shadowed, 3, 0), 0, 4), std::invalid_argument);
     EXPECT_THROW(bakeTransfer(plane, {}, options(TransferKind::Shadowed, 3, 16), 2, 4), std::invalid_argument);
     EXPECT_THROW(parseTransferKind("ambient"), std::invalid_argument);
+}
+
+
+const scene::Mesh& dataMesh(const std::string& name) {
+    static std::map<std::string, scene::Mesh> meshes;
+    auto found = meshes.find(name);
+    if (found == meshes.end()) found = meshes.emplace(name, scene::loadMesh(PHANTOM_TEST_DATA "/meshes/" + name)).first;
+    return found->second;
+}
+
+// Every shadow ray the bake traces, through rtcOccluded1 one by one and as packets of each native
+// width: the same rays must be blocked, on real scanned meshes (open, with holes) and a plane under
+// a sphere, for both samplers.
+TEST(TransferBakePackets, BlockExactlyTheRaysSingleRaysBlock) {
+    const scene::Mesh plane = makeGrid(2.0f, 8, 0.0f), sphere = makeSphere({0, 1, 0}, 0.5f, 24, 48);
+    struct Case {
+        const scene::Mesh* receiver;
+        const scene::Mesh* occluder;
+        Sampler sampler;
+        uint32_t samples;
+        size_t stride;  // every stride-th vertex keeps the test short
+    };
+    const std::vector<Case> cases{{&dataMesh("probulator_bunny.obj"), nullptr, Sampler::Stratified, 1024, 7},
+                                  {&dataMesh("utah_teapot.obj"), nullptr, Sampler::Random, 256, 5},
+                                  {&dataMesh("stanford_bun_zipper_res4.ply"), nullptr, Sampler::Stratified, 300, 1},
+                                  {&plane, &sphere, Sampler::Stratified, 1024, 1}};
+    for (const Case& c : cases) {
+        std::vector<const scene::Mesh*> meshes{c.receiver};
+        if (c.occluder) meshes.push_back(c.occluder);
+        const RayScene scene(meshes);
+        ASSERT_EQ(scene.packetWidths().front(), 1u);
+        const BakeOptions o = options(TransferKind::Shadowed, 3, c.samples, c.sampler);
+        size_t rays = 0, blocked = 0, disagreeing = 0;
+        for (size_t v = 0; v < c.receiver->positions.size(); v += c.stride) {
+            const VertexRays r = shadowRays(*c.receiver, v, scene.sceneScale(), o);
+            std::vector<uint8_t> single(r.directions.size());
+            for (size_t i = 0; i < r.directions.size(); ++i) single[i] = scene.occluded(r.origin, r.directions[i], 0.0f, 1e30f);
+            for (unsigned width : scene.packetWidths()) {
+                std::vector<uint8_t> packet(r.directions.size(), 2);
+                scene.occludedFrom(r.origin, r.directions, 0.0f, 1e30f, packet, width);
+                for (size_t i = 0; i < single.size(); ++i) disagreeing += packet[i] != single[i] ? 1 : 0;
+            }
+            rays += single.size();
+            blocked += static_cast<size_t>(std::count(single.begin(), single.end(), 1));
+        }
+        EXPECT_EQ(disagreeing, 0u) << c.receiver->source;
+        // Both answers occur, so agreement is not trivial.
+        EXPECT_GT(blocked, rays / 50) << c.receiver->source;
+        EXPECT_LT(blocked, rays - rays / 50) << c.receiver->source;
+    }
+}
+
+// The bake's transfer equals the sum, over the same rays, of the unblocked ones found by single
+// rays: visibility is all that packets change, and the sum order only moves the last bits.
+TEST(TransferBakePackets, BakeEqualsTheSingleRaySumOverTheSameRays) {
+    const scene::Mesh& bunny = dataMesh("probulator_bunny.obj");
+    const RayScene scene({&bunny});
+    const BakeOptions o = options(TransferKind::Shadowed, 4, 1024);
+    const size_t first = 1000, count = 64, coefficients = 16;
+    const std::vector<float> baked = bakeTransfer(bunny, {&bunny}, o, first, count);
+    std::vector<double> y(coefficients);
+    for (size_t v = first; v < first + count; ++v) {
+        const VertexRays r = shadowRays(bunny, v, scene.sceneScale(), o);
+        const glm::dvec3 n(bunny.normals[v]);
+        std::vector<double> sum(coefficients, 0.0);
+        for (const glm::vec3& d : r.directions) {
+            if (scene.occluded(r.origin, d, 0.0f, 1e30f)) continue;
+            // The bake sums the double directions the float rays were rounded from.
+            const glm::dvec3 s(d);
+            sh::evaluateBasis(4, s, y);
+            const double cosine = glm::dot(n, s) / std::sqrt(glm::dot(s, s));
+            for (size_t c = 0; c < coefficients; ++c) sum[c] += cosine * 2 * kPi / 1024 * y[c];
+        }
+        for (size_t c = 0; c < coefficients; ++c) {
+            ASSERT_NEAR(baked[(v - first) * coefficients + c], sum[c], 2e-6) << v << " " << c;
+        }
+    }
+}
+
+// Rays are traced in tiles of the sample grid: every packet of 16 stays within a narrow cone, where
+// the grid's own order (rows of constant cos theta) would spread a packet over half the hemisphere.
+TEST(TransferBakePackets, TraceOrderKeepsPacketsCoherent) {
+    const scene::Mesh& bunny = dataMesh("probulator_bunny.obj");
+    const BakeOptions o = options(TransferKind::Shadowed, 3, 1024);
+    auto widestAngle = [](const glm::vec3* d, size_t n) {
+        double smallestDot = 1;
+        for (size_t i = 0; i < n; ++i) {
+            for (size_t j = i + 1; j < n; ++j) smallestDot = std::min<double>(smallestDot, glm::dot(d[i], d[j]));
+        }
+        return std::acos(smallestDot) * 180 / kPi;
+    };
+    for (size_t v : {size_t{0}, size_t{777}, size_t{2000}}) {
+        const VertexRays r = shadowRays(bunny, v, 1.0f, o);
+        ASSERT_EQ(r.directions.size(), 1024u);
+        double widest = 0;
+        for (size_t begin = 0; begin < r.directions.size(); begin += 16) {
+            widest = std::max(widest, widestAngle(&r.directions[begin], 16));
+        }
+        EXPECT_LT(widest, 60.0) << v;
+    }
+}
+
+TEST(TransferBakePackets, UnsupportedWidthsAndShortResultsAreRefused) {
+    const scene::Mesh plane = makeGrid(1.0f, 1, 0.0f);
+    const RayScene scene({&plane});
+    const std::vector<glm::vec3> directions(5, glm::vec3(0, 1, 0));
+    std::vector<uint8_t> blocked(5);
+    EXPECT_THROW(scene.occludedFrom({0, 1, 0}, directions, 0, 1, blocked, 3), std::invalid_argument);
+    EXPECT_THROW(scene.occludedFrom({0, 1, 0}, directions, 0, 1, std::span(blocked).first(4)), std::invalid_argument);
 }
 
 }  // namespace
