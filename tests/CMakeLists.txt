@@ -126,3 +126,8 @@ add_executable(phantom_lighting_tests lighting/light_budget_test.cpp lighting/li
 target_include_directories(phantom_lighting_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_lighting_tests PRIVATE phantom_reference glm::glm GTest::gtest_main)
 gtest_discover_tests(phantom_lighting_tests DISCOVERY_TIMEOUT 60)
+
+# The sharded bake on a single-node Slurm (.ci/slurm/setup, as root): array job, dependent merge,
+# byte-identical result, a killed shard rerun. Skipped (exit 77) unless a Slurm controller answers.
+add_test(NAME slurm_sharded_bake COMMAND ${PROJECT_SOURCE_DIR}/.ci/slurm/bake ${CMAKE_BINARY_DIR} 4)
+set_tests_properties(slurm_sharded_bake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

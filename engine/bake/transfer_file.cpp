@@ -140,18 +140,22 @@ BakeFile mergeShards(const std::vector<BakeFile>& shards, const std::vector<std:
     merged.header.vertexCount = 0;
     merged.header.shardIndex = 0;
     merged.header.shardCount = 1;
+    // Settings first: a shard of another mesh would otherwise be reported as a gap.
     for (size_t i : order) {
         BakeHeader h = shards[i].header;
-        if (h.firstVertex != merged.header.vertexCount) {
-            throw BakeFileError("shard '" + names[i] + "' starts at vertex " + std::to_string(h.firstVertex) + ", expected " +
-                                std::to_string(merged.header.vertexCount) + " (a shard is missing or overlaps)");
-        }
         h.firstVertex = merged.header.firstVertex;
         h.vertexCount = merged.header.vertexCount;
         h.shardIndex = 0;
         h.shardCount = 1;
         if (std::memcmp(&h, &merged.header, sizeof(BakeHeader)) != 0) {
             throw BakeFileError("shard '" + names[i] + "' was baked with other settings or for another mesh");
+        }
+    }
+    for (size_t i : order) {
+        const BakeHeader& h = shards[i].header;
+        if (h.firstVertex != merged.header.vertexCount) {
+            throw BakeFileError("shard '" + names[i] + "' starts at vertex " + std::to_string(h.firstVertex) + ", expected " +
+                                std::to_string(merged.header.vertexCount) + " (a shard is missing or overlaps)");
         }
         merged.payload.insert(merged.payload.end(), shards[i].payload.begin(), shards[i].payload.end());
         merged.header.vertexCount += shards[i].header.vertexCount;
