@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -42,16 +43,27 @@ void forEachVertex(size_t count, unsigned threads, PerVertex&& work) {
     for (std::thread& t : pool) t.join();
 }
 
-template <typename Work>
-double seconds(Work&& work) {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
-// Rays per second of three ways over the bake's own shadow rays: the bake itself (visibility as
-// packets, then the SH sum), those rays one by one through rtcOccluded1 and nothing else, and the
-// same rays as packets and nothing else.
+// Wall time of `work`, and the CPU time of all its threads added to `cpu`: on a machine shared with
+// other jobs the wall time measures the share this process got, the CPU time the work itself.
+template <typename Work>
+double seconds(double& cpu, Work&& work) {
+    const double cpuStart = processCpuSeconds();
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu += processCpuSeconds() - cpuStart;
+    return wall;
+}
+
+// Rays per second over the bake's own shadow rays: the bake itself (visibility as packets of the
+// widest native width, then the SH sum), those rays one by one through rtcOccluded1 and nothing
+// else, and the same rays as packets of each native width and nothing else.
 void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t samples, unsigned threads) {
     bake::BakeOptions options;
     options.samples = samples;
@@ -64,45 +76,59 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
         rayCount += rays[v].directions.size();
     }
     const float far = std::numeric_limits<float>::infinity();
-    std::vector<uint64_t> blockedSingle(rays.size()), blockedPacket(rays.size());
-    double bakeTime = 0, singleTime = 0, packetTime = 0;
+    const std::vector<unsigned> widths(scene.packetWidths().begin() + 1, scene.packetWidths().end());
+    std::vector<uint64_t> blockedSingle(rays.size());
+    std::vector<std::vector<uint64_t>> blockedPacket(widths.size(), std::vector<uint64_t>(rays.size()));
+    double bakeTime = 0, singleTime = 0, bakeCpu = 0, singleCpu = 0;
+    std::vector<double> packetTime(widths.size(), 0.0), packetCpu(widths.size(), 0.0);
     uint64_t bakeRays = 0;
     for (auto _ : state) {
-        const double bakeSeconds = seconds([&] {
+        const double bakeSeconds = seconds(bakeCpu, [&] {
             bake::BakeProgress progress;
             benchmark::DoNotOptimize(bake::bakeTransfer(mesh, {&mesh}, options, 0, mesh.positions.size(), &progress));
             bakeRays += progress.rays.load();
         });
-        const double singleSeconds = seconds([&] {
+        const double singleSeconds = seconds(singleCpu, [&] {
             forEachVertex(rays.size(), threads, [&](size_t v) {
                 uint64_t blocked = 0;
                 for (const glm::vec3& d : rays[v].directions) blocked += scene.occluded(rays[v].origin, d, 0.0f, far) ? 1 : 0;
                 blockedSingle[v] = blocked;
             });
         });
-        const double packetSeconds = seconds([&] {
-            forEachVertex(rays.size(), threads, [&](size_t v) {
-                std::vector<uint8_t> blocked(rays[v].directions.size());
-                scene.occludedFrom(rays[v].origin, rays[v].directions, 0.0f, far, blocked);
-                uint64_t sum = 0;
-                for (uint8_t b : blocked) sum += b;
-                blockedPacket[v] = sum;
+        double iterationSeconds = bakeSeconds + singleSeconds;
+        for (size_t w = 0; w < widths.size(); ++w) {
+            const double packetSeconds = seconds(packetCpu[w], [&] {
+                forEachVertex(rays.size(), threads, [&](size_t v) {
+                    std::vector<uint8_t> blocked(rays[v].directions.size());
+                    scene.occludedFrom(rays[v].origin, rays[v].directions, 0.0f, far, blocked, widths[w]);
+                    uint64_t sum = 0;
+                    for (uint8_t b : blocked) sum += b;
+                    blockedPacket[w][v] = sum;
+                });
             });
-        });
+            packetTime[w] += packetSeconds;
+            iterationSeconds += packetSeconds;
+        }
         bakeTime += bakeSeconds;
         singleTime += singleSeconds;
-        packetTime += packetSeconds;
-        state.SetIterationTime(bakeSeconds + singleSeconds + packetSeconds);
+        state.SetIterationTime(iterationSeconds);
     }
-    if (blockedSingle != blockedPacket) state.SkipWithError("packets and single rays disagree on the blocked rays");
-    const auto iterations = static_cast<double>(state.iterations());
-    const double raw = static_cast<double>(rayCount) * iterations / singleTime;
+    for (const std::vector<uint64_t>& blocked : blockedPacket) {
+        if (blocked != blockedSingle) state.SkipWithError("packets and single rays disagree on the blocked rays");
+    }
+    const auto traced = static_cast<double>(rayCount) * static_cast<double>(state.iterations());
+    const double raw = traced / singleTime;
     state.counters["raw1_Mrays_s"] = raw * 1e-6;
-    state.counters["packet_Mrays_s"] = static_cast<double>(rayCount) * iterations / packetTime * 1e-6;
     state.counters["bake_Mrays_s"] = static_cast<double>(bakeRays) / bakeTime * 1e-6;
-    state.counters["packet_vs_raw1"] = static_cast<double>(rayCount) * iterations / packetTime / raw;
     state.counters["bake_vs_raw1"] = static_cast<double>(bakeRays) / bakeTime / raw;
-    state.counters["packet_width"] = scene.packetWidths().back();
+    state.counters["raw1_Mrays_cpu_s"] = traced / singleCpu * 1e-6;
+    state.counters["bake_Mrays_cpu_s"] = static_cast<double>(bakeRays) / bakeCpu * 1e-6;
+    for (size_t w = 0; w < widths.size(); ++w) {
+        const std::string packet = "packet" + std::to_string(widths[w]);
+        state.counters[packet + "_Mrays_s"] = traced / packetTime[w] * 1e-6;
+        state.counters[packet + "_vs_raw1"] = traced / packetTime[w] / raw;
+        state.counters[packet + "_Mrays_cpu_s"] = traced / packetCpu[w] * 1e-6;
+    }
 }
 
 void registerBakeBenchmarks(const std::string& path, const std::vector<uint32_t>& sampleCounts) {

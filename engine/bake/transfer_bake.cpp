@@ -56,6 +56,9 @@ HemisphereSamples hemisphereDirections(const glm::dvec3& normal, const BakeOptio
     const uint32_t tilesAcross = (side + kTile - 1) / kTile;
     HemisphereSamples samples;
     samples.tileCount = tilesAcross * tilesAcross;
+    const size_t count = options.sampler == Sampler::Stratified ? size_t{side} * side : options.samples;
+    samples.directions.reserve(count);
+    samples.tiles.reserve(count);
     auto add = [&](double u1, double u2, uint32_t cellZ, uint32_t cellPhi) {
         const double z = u1, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * kPi * u2;
         samples.directions.push_back(t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + normal * z);
