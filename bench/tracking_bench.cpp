@@ -4,11 +4,16 @@
 // decimation 1, 2 and 4: median time, detection rate, corner error against the true projected
 // corners, pose error against the true pose. Then the One-Euro filter's added latency (lag of the
 // filtered translation behind a constant-velocity truth) and its jitter reduction on a still pose.
+// Then the pose prediction (render_pose.h) on the demo camera against its true poses: a pose
+// tracked h frames before the image it is drawn on, predicted by the tracked velocity or not.
 // Prints markdown to stdout. Usage: phantom_tracking_bench [FRAMES]   (default 90 per sequence)
+#include "engine/track/demo_camera.h"
 #include "engine/track/pose_filter.h"
+#include "engine/track/render_pose.h"
 #include "engine/track/synthetic_tag.h"
 #include "engine/track/tag_detector.h"
 #include "engine/track/tag_pose.h"
+#include "engine/track/tracker.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -190,6 +195,89 @@ void smoothingTable() {
     std::printf("\n");
 }
 
+double percentileOf(std::vector<double> values, double fraction) {
+    if (values.empty()) return NAN;
+    std::sort(values.begin(), values.end());
+    const double position = fraction * static_cast<double>(values.size() - 1);
+    const auto below = static_cast<size_t>(std::floor(position));
+    const size_t above = std::min(below + 1, values.size() - 1);
+    return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+}
+
+struct PredictionErrors {
+    std::vector<double> heldMm, heldDeg, predictedMm, predictedDeg;
+};
+
+// The camera's position in the world (mm): what a pose error moves the virtual content by, at the
+// camera, independent of how the rotation error is split into the translation.
+double positionErrorMm(const Pose& a, const Pose& b) { return 1e3 * cv::norm(a.rotation.t() * a.translation - b.rotation.t() * b.translation); }
+double degreesBetween(const Pose& a, const Pose& b) { return rotationAngle(a.rotation, b.rotation) * 180 / std::numbers::pi; }
+
+// Demo frames 0, h, 2h, ... tracked (tracking at 1/h of the frame rate), each result drawn on the
+// image h frames newer: the largest age a pose has when tracking takes h frame times.
+PredictionErrors predictDemo(const std::vector<cv::Mat>& frames, const TrackerSettings& settings, uint64_t h, uint64_t settle) {
+    const cv::Size size = frames.front().size();
+    Tracker tracker(settings, MarkerMap::singleTag(kDemoTagId, kDemoTagSize), demoCalibration(size));
+    PredictionErrors errors;
+    for (uint64_t k = 0; k + h < frames.size(); k += std::max<uint64_t>(h, 1)) {
+        TrackedFrame tracked;
+        tracked.sequence = k;
+        tracked.seconds = static_cast<double>(k) / kDemoFps;
+        tracked.result = tracker.track(frames[k], tracked.seconds);
+        if (k < settle || !tracked.result.cameraFromWorld) continue;
+        const RenderPose pose = renderPose(&tracked, {cv::Mat(), k + h, static_cast<double>(k + h) / kDemoFps, {}});
+        const Pose truth = demoTruePose(k + h);
+        errors.heldMm.push_back(positionErrorMm(*tracked.result.cameraFromWorld, truth));
+        errors.heldDeg.push_back(degreesBetween(*tracked.result.cameraFromWorld, truth));
+        errors.predictedMm.push_back(positionErrorMm(*pose.cameraFromWorld, truth));
+        errors.predictedDeg.push_back(degreesBetween(*pose.cameraFromWorld, truth));
+    }
+    return errors;
+}
+
+void predictionTable(int seconds) {
+    constexpr uint64_t kSettle = 30;  // 1 s for the velocity to settle
+    const cv::Size size(640, 480);
+    const auto frameCount = static_cast<uint64_t>(seconds * kDemoFps) + kSettle;
+    std::vector<cv::Mat> frames;
+    for (uint64_t k = 0; k < frameCount + 8; ++k) frames.push_back(renderDemoFrame(k, size));
+    TrackerSettings demo;  // apps/phantom-hmd/scenes/demo.json
+    demo.detector.decimate = 2.0f;
+    demo.detector.refineEdges = true;
+    demo.smoothing = {true, 1.0, 20.0, 1.0};
+    TrackerSettings raw = demo;
+    raw.smoothing.enabled = false;
+    std::printf("## Pose prediction on the demo camera\n\n");
+    std::printf("The demo camera (engine/track/demo_camera.h: a slow orbit of its tag, 30 fps) at %dx%d, %d s after 1 s of settling, "
+                "tracked with the demo scene's settings (decimate 2, edge refinement; One-Euro smoothing min cutoff 1 Hz, beta 20, or "
+                "none). Every h-th frame is tracked and its pose drawn on the image h frames newer (tracking at 1/h of the frame "
+                "rate, the pose's largest age then), against that image's true pose: held (the tracked pose as it is) or predicted "
+                "(moved on by the tracked velocity, low-passed at %.1f Hz, to the image's capture time: render_pose.h). Position: the "
+                "camera's position in the world, mm; rotation: degrees. h = 0 is the tracking's own error.\n\n",
+                size.width, size.height, seconds, kDefaultVelocityCutoffHz);
+    std::printf("| smoothing | h (frames) | position held median / p95 mm | position predicted median / p95 mm | rotation held median / "
+                "p95 deg | rotation predicted median / p95 deg |\n|---|---|---|---|---|---|\n");
+    for (const auto& [name, settings] : {std::pair{"One-Euro 1 Hz, beta 20", demo}, std::pair{"none", raw}}) {
+        for (const uint64_t h : {0, 1, 2, 3, 4, 6}) {
+            const PredictionErrors e = predictDemo(frames, settings, h, kSettle);
+            std::printf("| %s | %lu | %.2f / %.2f | %.2f / %.2f | %.3f / %.3f | %.3f / %.3f |\n", name, static_cast<unsigned long>(h),
+                        percentileOf(e.heldMm, 0.5), percentileOf(e.heldMm, 0.95), percentileOf(e.predictedMm, 0.5),
+                        percentileOf(e.predictedMm, 0.95), percentileOf(e.heldDeg, 0.5), percentileOf(e.heldDeg, 0.95),
+                        percentileOf(e.predictedDeg, 0.5), percentileOf(e.predictedDeg, 0.95));
+        }
+    }
+    std::printf("\nThe velocity's low-pass, h = 3, One-Euro smoothing as above:\n\n| velocity cutoff Hz | position predicted median / p95 mm "
+                "| rotation predicted median / p95 deg |\n|---|---|---|\n");
+    for (const double cutoff : {0.5, 1.0, 2.0, 4.0, 8.0}) {
+        TrackerSettings settings = demo;
+        settings.velocityCutoffHz = cutoff;
+        const PredictionErrors e = predictDemo(frames, settings, 3, kSettle);
+        std::printf("| %.1f | %.2f / %.2f | %.3f / %.3f |\n", cutoff, percentileOf(e.predictedMm, 0.5), percentileOf(e.predictedMm, 0.95),
+                    percentileOf(e.predictedDeg, 0.5), percentileOf(e.predictedDeg, 0.95));
+    }
+    std::printf("\n");
+}
+
 std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");
     for (std::string line; std::getline(in, line);) {
@@ -209,5 +297,6 @@ int main(int argc, char** argv) {
     std::printf("# Tracking: speed and accuracy\n\nMeasured on %s, by `phantom_tracking_bench %d` (Release).\n\n", cpuModel().c_str(), frames);
     detectionTable(frames);
     smoothingTable();
+    predictionTable(20);
     return 0;
 }

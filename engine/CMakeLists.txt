@@ -79,10 +79,13 @@ if(NOT PHANTOM_CORE_ONLY)
     track/marker_map.cpp
     track/phantom_trace.cpp
     track/pose_filter.cpp
+    track/pose_velocity.cpp
+    track/render_pose.cpp
     track/synthetic_tag.cpp
     track/tag_detector.cpp
     track/tag_pose.cpp
     track/tracker.cpp
+    track/tracking_thread.cpp
     track/tracking_state.cpp
     track/undistort_map.cpp)
   target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})

@@ -65,7 +65,8 @@ gtest_discover_tests(phantom_track_tests DISCOVERY_TIMEOUT 60)
 # written here, the demo camera's closed-form orbit, synthetic photos of the real tag36h11 patterns
 # and the closed forms of a first-order low-pass.
 add_executable(phantom_tracking_tests track/capture_test.cpp track/capture_thread_test.cpp track/marker_map_test.cpp
-  track/pose_filter_test.cpp track/tracking_state_test.cpp track/tracker_test.cpp)
+  track/pose_filter_test.cpp track/render_pose_test.cpp track/tracking_state_test.cpp track/tracker_test.cpp
+  track/tracking_thread_test.cpp)
 target_link_libraries(phantom_tracking_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_videoio opencv_calib3d GTest::gtest_main)
 target_compile_definitions(phantom_tracking_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_tracking_tests DISCOVERY_TIMEOUT 60)

@@ -32,6 +32,7 @@ struct Options {
     double paceFps = 0;
     std::string calib;
     std::string quality;
+    std::string tracking;
     track::DetectorSettings detector;
 };
 
@@ -143,6 +144,12 @@ int main(int argc, char** argv) {
     auto* quality = app.add_option("--quality", options.quality, "speed against accuracy: fast, balanced or reference")
                         ->check(CLI::IsMember({"fast", "balanced", "reference"}))
                         ->needs(scene);
+    auto* tracking = app.add_option("--tracking", options.tracking,
+                                    "wait: each frame waits for the tracking of its camera image (repeatable runs); latest: "
+                                    "frames take the newest pose and never wait. Default: wait for a file or demo input, "
+                                    "latest for a camera or --pace")
+                         ->check(CLI::IsMember({"wait", "latest"}))
+                         ->needs(scene);
     track::DetectorSettings& d = options.detector;
     auto* family = app.add_option("--family", d.family, "tag family (scenes)")->needs(scene);
     auto* decimate = app.add_option("--decimate", d.decimate, "quad decimation (scenes)")->check(CLI::Range(1.0f, 16.0f))->needs(scene);
@@ -156,7 +163,7 @@ int main(int argc, char** argv) {
         if (!options.scene.empty()) {
             if (options.stereo) throw CLI::ValidationError("--stereo", "scenes render one view for now");
             apps::SceneRunOptions run{options.device, options.scene, options.input, options.frames, options.framesInFlight,
-                                      options.paceFps, options.out, options.stats, options.dumpGraph, {}};
+                                      options.paceFps, options.out, options.stats, options.dumpGraph, {}, std::nullopt};
             apps::SceneOverrides& o = run.overrides;
             o.calib = options.calib;
             if (quality->count()) o.quality = options.quality;
@@ -167,6 +174,9 @@ int main(int argc, char** argv) {
             if (refine->count()) o.refineEdges = d.refineEdges;
             if (sharpening->count()) o.sharpening = d.sharpening;
             if (threads->count()) o.threads = d.threads;
+            if (tracking->count()) {
+                run.trackingWait = options.tracking == "wait" ? apps::TrackingWait::EachFrame : apps::TrackingWait::Latest;
+            }
             return apps::runScene(run);
         }
         return run(options, parseSize(options.size, options.stereo));

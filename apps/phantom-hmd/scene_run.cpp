@@ -7,6 +7,7 @@
 #include "engine/scene/mesh_topology.h"
 #include "engine/track/camera_projection.h"
 #include "engine/track/capture_thread.h"
+#include "engine/track/render_pose.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -17,6 +18,7 @@ namespace phantom::apps {
 namespace {
 
 constexpr double kFilePlaybackFps = 30.0;  // a file's frame rate when --pace does not give one
+constexpr auto kTrackingTimeout = std::chrono::milliseconds(5000);
 
 glm::dmat4 matrixOf(const track::Pose& pose) { return track::viewFromPose(pose.rotation, pose.translation); }
 
@@ -56,6 +58,51 @@ public:
 private:
     const SceneAssets& assets_;
     std::vector<std::optional<track::Pose>> previous_;
+};
+
+// What the frames rendered with: per frame the captured frame its pose came from, and the tracking
+// thread's throughput, for --stats.
+class TrackingStats {
+public:
+    // `fresh`: the pose's tracking result is one no earlier frame used.
+    void add(const track::RenderPose& pose, bool fresh) {
+        if (!pose.poseSequence) {
+            ++withoutPose_;
+        } else {
+            if (fresh) ++status_[pose.status];
+            ageMs_.push_back(pose.ageMs);
+            ageFrames_.push_back(static_cast<double>(pose.imageSequence - *pose.poseSequence));
+            predictedMs_.push_back(1e3 * pose.predictedSeconds);
+        }
+        frames_.push_back({pose.imageSequence, pose.poseSequence ? nlohmann::json(*pose.poseSequence) : nlohmann::json(nullptr)});
+    }
+    uint64_t count(track::TrackingStatus status) const {
+        auto found = status_.find(status);
+        return found == status_.end() ? 0 : found->second;
+    }
+    uint64_t withoutPose() const { return withoutPose_; }
+    double medianAgeFrames() const { return percentile(ageFrames_, 0.5); }
+
+    nlohmann::json toJson(const track::TrackingCounts& counts, double runSeconds) const {
+        using track::TrackingStatus;
+        return {{"tracked", count(TrackingStatus::Tracked)},
+                {"held", count(TrackingStatus::Held)},
+                {"lost", count(TrackingStatus::Lost)},
+                {"frames_without_pose", withoutPose_},
+                {"detections_per_second", runSeconds > 0 ? static_cast<double>(counts.tracked) / runSeconds : 0.0},
+                {"tracking_ms_mean", counts.tracked > 0 ? 1e3 * counts.busySeconds / static_cast<double>(counts.tracked) : 0.0},
+                {"skipped", counts.skipped},
+                {"pose_age_ms", {{"median", percentile(ageMs_, 0.5)}, {"p95", percentile(ageMs_, 0.95)}}},
+                {"pose_age_frames", {{"median", percentile(ageFrames_, 0.5)}, {"max", percentile(ageFrames_, 1.0)}}},
+                {"predicted_ms", {{"median", percentile(predictedMs_, 0.5)}, {"p95", percentile(predictedMs_, 0.95)}}},
+                {"frame_pose_of", frames_}};
+    }
+
+private:
+    std::map<track::TrackingStatus, uint64_t> status_;
+    uint64_t withoutPose_ = 0;
+    std::vector<double> ageMs_, ageFrames_, predictedMs_;
+    nlohmann::json frames_ = nlohmann::json::array();  // [image sequence, pose's sequence or null] per rendered frame
 };
 
 void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std::string& input) {
@@ -148,11 +195,13 @@ int runScene(const SceneRunOptions& options) {
     LightPlacer lights(assets);
     uint64_t recompiles = 0;
 
-    track::Tracker tracker(assets.tracker, track::MarkerMap(assets.markers), assets.calibration);
     track::CaptureThread capture(std::move(source), {options.paceFps});
+    track::TrackingThread tracking(assets.tracker, track::MarkerMap(assets.markers), assets.calibration);
+    const TrackingWait wait = options.trackingWait.value_or(
+        capture.source().live() || options.paceFps > 0 ? TrackingWait::Latest : TrackingWait::EachFrame);
     RunStats stats;
+    TrackingStats trackingStats;
     std::map<uint64_t, std::chrono::steady_clock::time_point> captured;
-    std::map<track::TrackingStatus, uint64_t> statusCounts;
     auto collect = [&] {
         for (const graph::FrameTiming& timing : executor.takeTimings()) {
             stats.addFrame(timing, captured.at(timing.frameIndex));
@@ -162,6 +211,8 @@ int runScene(const SceneRunOptions& options) {
     const double playbackFps = options.paceFps > 0 ? options.paceFps : kFilePlaybackFps;
     uint32_t rendered = 0, lastSlot = 0;
     std::optional<std::chrono::steady_clock::time_point> firstCapture;
+    const auto runStart = std::chrono::steady_clock::now();
+    std::optional<uint64_t> lastUsed;  // the sequence of the tracking result the previous frame used
     while (rendered < options.frames) {
         std::optional<track::CapturedFrame> camera = capture.waitLatest(std::chrono::milliseconds(5000));
         if (!camera) {
@@ -176,11 +227,21 @@ int runScene(const SceneRunOptions& options) {
         const double seconds = capture.source().live()
                                    ? std::chrono::duration<double>(camera->captureTime - *firstCapture).count()
                                    : static_cast<double>(camera->sequence) / playbackFps;
-        const track::TrackResult tracked = tracker.track(camera->image, seconds);
-        ++statusCounts[tracked.status];
+        const track::TrackingJob shown{camera->image, camera->sequence, seconds, camera->captureTime};
+        tracking.submit(shown);
+        std::shared_ptr<const track::TrackedFrame> newest;
+        if (wait == TrackingWait::EachFrame) {
+            newest = tracking.waitFor(camera->sequence, kTrackingTimeout);
+            if (!newest) throw std::runtime_error("input '" + input + "': tracking frame " + std::to_string(camera->sequence) + " took over 5 s");
+        } else {
+            newest = tracking.latest();
+        }
+        const track::RenderPose pose = track::renderPose(newest.get(), shown);
+        trackingStats.add(pose, pose.poseSequence && pose.poseSequence != lastUsed);
+        lastUsed = pose.poseSequence;
         SceneFrameState state;
-        if (tracked.cameraFromWorld) state.viewFromWorld = matrixOf(*tracked.cameraFromWorld);
-        state.lights = lights.place(tracked);
+        if (pose.cameraFromWorld) state.viewFromWorld = matrixOf(*pose.cameraFromWorld);
+        state.lights = newest ? lights.place(newest->result) : lights.place(track::TrackResult{});
         state.seconds = seconds;
         recompiles += executor.updateGraph(frame.buildGraph(state)) ? 1 : 0;
 
@@ -193,14 +254,22 @@ int runScene(const SceneRunOptions& options) {
     }
     executor.finish();
     collect();
+    const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
+    tracking.latest();  // an error of the frame tracked last
+    const track::TrackingCounts counts = tracking.counts();
     if (!options.dumpGraph.empty()) writeGraphDump(options.dumpGraph, executor);
 
-    const uint64_t tracked = statusCounts[track::TrackingStatus::Tracked];
+    const uint64_t tracked = trackingStats.count(track::TrackingStatus::Tracked);
     std::printf("graph recompiled %lu time(s) after the first frame's\n", static_cast<unsigned long>(recompiles > 0 ? recompiles - 1 : 0));
     std::printf("frames %u: tracked %lu, held %lu, lost %lu; dropped by the capture thread %lu\n", rendered,
-                static_cast<unsigned long>(tracked), static_cast<unsigned long>(statusCounts[track::TrackingStatus::Held]),
-                static_cast<unsigned long>(statusCounts[track::TrackingStatus::Lost]),
+                static_cast<unsigned long>(tracked), static_cast<unsigned long>(trackingStats.count(track::TrackingStatus::Held)),
+                static_cast<unsigned long>(trackingStats.count(track::TrackingStatus::Lost)),
                 static_cast<unsigned long>(capture.dropped()));
+    std::printf("tracking %s: %lu results (%.1f/s), %lu frames skipped, %lu drawn before the first pose, pose age median %.1f frames\n",
+                wait == TrackingWait::EachFrame ? "waited for each frame" : "latest result, never waited for",
+                static_cast<unsigned long>(counts.tracked), runSeconds > 0 ? static_cast<double>(counts.tracked) / runSeconds : 0.0,
+                static_cast<unsigned long>(counts.skipped), static_cast<unsigned long>(trackingStats.withoutPose()),
+                trackingStats.medianAgeFrames());
     if (const int failed = validationVerdict(context, "phantom-hmd")) return failed;
     if (rendered > 0 && tracked == 0) {
         std::fprintf(stderr, "phantom-hmd: input '%s': no marker of the scene (ids", input.c_str());
@@ -216,10 +285,9 @@ int runScene(const SceneRunOptions& options) {
     }
     if (!options.stats.empty()) {
         nlohmann::json json = stats.toJson(context.deviceName(), frame.width(), frame.height(), 1, executor);
-        json["tracking"] = {{"tracked", tracked},
-                            {"held", statusCounts[track::TrackingStatus::Held]},
-                            {"lost", statusCounts[track::TrackingStatus::Lost]},
-                            {"dropped", capture.dropped()}};
+        json["tracking"] = trackingStats.toJson(counts, runSeconds);
+        json["tracking"]["wait"] = wait == TrackingWait::EachFrame ? "each_frame" : "latest";
+        json["tracking"]["dropped"] = capture.dropped();
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
     }
     return 0;

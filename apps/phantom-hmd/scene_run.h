@@ -1,6 +1,7 @@
-// phantom-hmd --scene: the runtime loop. A capture thread delivers camera frames (latest wins);
-// each frame is tracked (markers, smoothing, hold-then-lost), drawn through the scene's graph at
-// its camera pose, or with virtual content hidden when the track is lost.
+// phantom-hmd --scene: the runtime loop. A capture thread delivers camera frames (latest wins); a
+// tracking thread tracks the newest of the frames drawn (markers, smoothing, hold-then-lost); each
+// frame is drawn through the scene's graph at the newest tracked pose, predicted to the capture
+// time of the camera image it shows, or with virtual content hidden when the track is lost.
 #pragma once
 
 #include "apps/common/cli.h"
@@ -24,6 +25,11 @@ struct SceneOverrides {
     std::optional<int> threads;
 };
 
+// How a frame gets its pose. Latest: the newest tracking result there is, never waiting (an HMD's
+// way: detection time is not frame time). EachFrame: the renderer waits for the tracking of the
+// camera image it draws, so that a run repeats exactly.
+enum class TrackingWait { Latest, EachFrame };
+
 struct SceneRunOptions {
     DeviceOptions device;
     std::string scene;
@@ -35,6 +41,9 @@ struct SceneRunOptions {
     std::string stats;
     std::string dumpGraph;
     SceneOverrides overrides;
+    // Unset: EachFrame for a file or the demo camera read frame by frame (such a run is repeatable
+    // by design), Latest for a live camera or a file played --pace'd as one.
+    std::optional<TrackingWait> trackingWait;
 };
 
 int runScene(const SceneRunOptions& options);

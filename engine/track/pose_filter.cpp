@@ -1,9 +1,8 @@
 #include "engine/track/pose_filter.h"
 
-#include <opencv2/calib3d.hpp>
-
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <stdexcept>
 
 namespace phantom::track {
@@ -23,20 +22,6 @@ double elapsed(double time, double previousTime) {
                                     std::to_string(previousTime) + " s)");
     }
     return dt;
-}
-
-// The rotation vector of `r`. OpenCV's Rodrigues returns zero below 1e-5 rad, which would leave the
-// filter short of a still pose by up to that much; near the identity the skew part is exact enough.
-cv::Vec3d rotationVector(const cv::Matx33d& r) {
-    const double cosine = (r(0, 0) + r(1, 1) + r(2, 2) - 1) / 2;
-    if (cosine < 0) {
-        cv::Mat v;
-        cv::Rodrigues(cv::Mat(r), v);
-        return cv::Vec3d(v);
-    }
-    const cv::Vec3d skew = 0.5 * cv::Vec3d(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
-    const double sine = cv::norm(skew);
-    return sine > 0 ? skew * (std::atan2(sine, cosine) / sine) : skew;
 }
 
 }  // namespace
@@ -62,10 +47,16 @@ double OneEuroFilter::filter(double value, double timeSeconds) {
     return filtered;
 }
 
-PoseFilter::PoseFilter(const OneEuroSettings& settings) : settings_(settings), x_(settings), y_(settings), z_(settings) {}
+PoseFilter::PoseFilter(const OneEuroSettings& settings, double velocityCutoffHz)
+    : settings_(settings), velocity_(velocityCutoffHz), x_(settings), y_(settings), z_(settings) {}
 
 Pose PoseFilter::filter(const Pose& pose, double timeSeconds) {
-    if (!settings_.enabled) return pose;
+    const Pose result = settings_.enabled ? smooth(pose, timeSeconds) : pose;
+    velocity_.update(result, timeSeconds);
+    return result;
+}
+
+Pose PoseFilter::smooth(const Pose& pose, double timeSeconds) {
     Pose result = pose;
     result.translation = {x_.filter(pose.translation[0], timeSeconds), y_.filter(pose.translation[1], timeSeconds),
                           z_.filter(pose.translation[2], timeSeconds)};
@@ -75,9 +66,7 @@ Pose PoseFilter::filter(const Pose& pose, double timeSeconds) {
         const double rawSpeed = cv::norm(step) / dt;
         angularSpeed_ += oneEuroAlpha(settings_.derivativeCutoff, dt) * (rawSpeed - angularSpeed_);
         const double alpha = oneEuroAlpha(settings_.minCutoff + settings_.beta * angularSpeed_, dt);
-        cv::Mat partial;
-        cv::Rodrigues(cv::Vec3d(step * alpha), partial);
-        result.rotation = previous_->rotation * cv::Matx33d(partial);
+        result.rotation = previous_->rotation * rotationFromVector(step * alpha);
     }
     previous_ = result;
     previousTime_ = timeSeconds;
@@ -85,6 +74,7 @@ Pose PoseFilter::filter(const Pose& pose, double timeSeconds) {
 }
 
 void PoseFilter::reset() {
+    velocity_.reset();
     x_.reset();
     y_.reset();
     z_.reset();

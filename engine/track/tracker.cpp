@@ -8,7 +8,7 @@ namespace phantom::track {
 
 Tracker::Tracker(const TrackerSettings& settings, MarkerMap map, Calibration calibration)
     : settings_(settings), map_(std::move(map)), calibration_(std::move(calibration)), detector_(settings.detector),
-      filter_(settings.smoothing), state_(settings.holdFrames) {}
+      filter_(settings.smoothing, settings.velocityCutoffHz), state_(settings.holdFrames) {}
 
 TrackResult Tracker::track(const cv::Mat& image, double timeSeconds) {
     if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
@@ -22,16 +22,23 @@ TrackResult Tracker::track(const cv::Mat& image, double timeSeconds) {
         gray = image;
     }
     TrackResult result;
+    result.timeSeconds = timeSeconds;
     result.detections = detector_.detect(gray);
+    // The prior for choosing between a tag's planar candidates: the last pose, moved on to this
+    // frame's time (frames the tracking thread skipped widen the gap).
+    std::optional<Pose> prior = previous_;
+    if (prior && filter_.velocity()) prior = predictPose(*prior, *filter_.velocity(), timeSeconds - previousTime_);
     const std::optional<CameraPose> measured =
-        estimateCameraPose(result.detections, map_, calibration_, previous_, settings_.ambiguityPixels);
+        estimateCameraPose(result.detections, map_, calibration_, prior, settings_.ambiguityPixels);
     std::optional<Pose> pose;
     if (measured) {
         previous_ = measured->cameraFromWorld;
+        previousTime_ = timeSeconds;
         pose = filter_.filter(measured->cameraFromWorld, timeSeconds);
         result.idsUsed = measured->idsUsed;
         result.ambiguous = measured->ambiguous;
         result.reprojectionError = measured->cameraFromWorld.reprojectionError;
+        result.velocity = filter_.velocity();
     }
     const TrackingUpdate update = state_.update(pose);
     if (update.status == TrackingStatus::Lost) {

@@ -1,5 +1,6 @@
 // The tracking the runtime runs once per camera frame: AprilTag detection, one camera pose from
-// every mapped tag in view, optional One-Euro smoothing, and the hold-then-lost state.
+// every mapped tag in view, optional One-Euro smoothing, the pose's velocity, and the
+// hold-then-lost state.
 #pragma once
 
 #include "engine/track/calibration.h"
@@ -18,6 +19,7 @@ struct TrackerSettings {
     OneEuroSettings smoothing;  // smoothing.enabled = false by default
     int holdFrames = 5;
     double ambiguityPixels = 1.0;  // see PoseOptions
+    double velocityCutoffHz = kDefaultVelocityCutoffHz;  // see PoseVelocityEstimator
 };
 
 struct TrackResult {
@@ -28,6 +30,10 @@ struct TrackResult {
     double reprojectionError = 0;  // RMS pixels of this frame's unsmoothed pose (0 unless Tracked)
     uint64_t framesSinceSeen = 0;
     std::vector<TagDetection> detections;  // every tag found, mapped or not
+    double timeSeconds = 0;  // the frame's time, as given to track()
+    // The velocity of cameraFromWorld at timeSeconds, for predicting it to a later time: only
+    // while Tracked, and from the second tracked frame on (a held pose is not moved on).
+    std::optional<PoseVelocity> velocity;
 };
 
 class Tracker {
@@ -47,6 +53,7 @@ private:
     PoseFilter filter_;
     TrackingState state_;
     std::optional<Pose> previous_;  // last unsmoothed pose, for choosing between a tag's candidates
+    double previousTime_ = 0;
 };
 
 }  // namespace phantom::track

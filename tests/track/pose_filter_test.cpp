@@ -2,7 +2,9 @@
 // with alpha = 1 / (1 + tau / dt) and tau = 1 / (2 pi minCutoff), so a ramp lags by exactly tau
 // once settled and white noise keeps alpha / (2 - alpha) of its variance. And the pose filter:
 // convergence to a constant pose, following a step, less jitter on a noisy still pose, rotation
-// included, and pass-through when disabled.
+// included, and pass-through when disabled. The pose velocity against a motion of constant linear
+// and angular velocity (whose finite differences are exact), with smoothing on or off, and the
+// prediction it gives against that motion's closed form.
 #include "engine/track/pose_filter.h"
 
 #include <gtest/gtest.h>
@@ -20,12 +22,6 @@ constexpr double kRate = 60.0;  // Hz
 constexpr double kDt = 1 / kRate;
 
 OneEuroSettings settings(double minCutoff, double beta) { return OneEuroSettings{true, minCutoff, beta, 1.0}; }
-
-cv::Matx33d rotationFromVector(const cv::Vec3d& v) {
-    cv::Mat r;
-    cv::Rodrigues(v, r);
-    return cv::Matx33d(r);
-}
 
 double stddev(const std::vector<double>& values) {
     double mean = 0, square = 0;
@@ -152,6 +148,57 @@ TEST(PoseFilter, AfterAResetTheNextPosePassesThrough) {
     const Pose out = filter.filter(b, 0.5);
     EXPECT_LT(cv::norm(out.translation - b.translation), 1e-15);
     EXPECT_LT(rotationAngle(out.rotation, b.rotation), 1e-12);
+}
+
+// R(t) = R0 exp([w t]x), t(t) = t0 + v t: the motion the prediction assumes.
+Pose constantVelocityPose(double t) {
+    const Pose start{rotationFromVector({0.4, -1.1, 0.2}), {0.05, -0.1, 0.7}, 0};
+    return predictPose(start, PoseVelocity{{0.2, -0.1, 0.05}, {0.3, 0.8, -0.4}}, t);
+}
+
+TEST(PoseVelocity, IsTheExactVelocityOfAConstantVelocityMotion) {
+    for (bool smoothing : {false, true}) {
+        OneEuroSettings s = settings(1.0, 20.0);
+        s.enabled = smoothing;
+        PoseFilter filter(s);
+        EXPECT_FALSE(filter.velocity().has_value());
+        for (int i = 0; i <= 5 * 60; ++i) filter.filter(constantVelocityPose(i * kDt), i * kDt);
+        ASSERT_TRUE(filter.velocity().has_value());
+        // Smoothed, the poses lag but move at the same velocity once settled.
+        const double tolerance = smoothing ? 1e-4 : 1e-9;
+        EXPECT_LT(cv::norm(filter.velocity()->linear - cv::Vec3d(0.2, -0.1, 0.05)), tolerance) << smoothing;
+        EXPECT_LT(cv::norm(filter.velocity()->angular - cv::Vec3d(0.3, 0.8, -0.4)), tolerance) << smoothing;
+        filter.reset();
+        EXPECT_FALSE(filter.velocity().has_value());
+    }
+}
+
+TEST(PoseVelocity, PredictsAConstantVelocityMotionAhead) {
+    PoseVelocityEstimator estimator(2.0);
+    for (int i = 0; i <= 60; ++i) estimator.update(constantVelocityPose(i * kDt), i * kDt);
+    const Pose predicted = predictPose(constantVelocityPose(1.0), *estimator.velocity(), 0.1);
+    const Pose truth = constantVelocityPose(1.1);
+    EXPECT_LT(cv::norm(predicted.translation - truth.translation), 1e-12);
+    EXPECT_LT(rotationAngle(predicted.rotation, truth.rotation), 1e-7);
+}
+
+TEST(PoseVelocity, LowPassesANoisyVelocityAndRejectsBadInput) {
+    // A still pose with 1 mm of noise at 60 Hz: raw finite differences scatter by sqrt(2) x 60 mm/s;
+    // the 2 Hz low-pass keeps alpha / (2 - alpha) of the variance of that white noise (alpha 0.17).
+    PoseVelocityEstimator estimator(2.0);
+    std::mt19937 random(3);
+    std::normal_distribution<double> millimetre(0.0, 0.001);
+    std::vector<double> speeds;
+    for (int i = 0; i < 3000; ++i) {
+        estimator.update(Pose{cv::Matx33d::eye(), {millimetre(random), 0, 0.5}, 0}, i * kDt);
+        if (i > 60) speeds.push_back(estimator.velocity()->linear[0]);
+    }
+    const double raw = std::sqrt(2.0) * 0.001 * kRate;
+    const double alpha = oneEuroAlpha(2.0, kDt);
+    std::printf("velocity noise %.2f mm/s from %.1f mm/s raw\n", 1e3 * stddev(speeds), 1e3 * raw);
+    EXPECT_LT(stddev(speeds), 1.5 * raw * std::sqrt(alpha / (2 - alpha)));
+    EXPECT_THROW(estimator.update(Pose{}, 0.0), std::invalid_argument);
+    EXPECT_THROW(PoseVelocityEstimator(0.0), std::invalid_argument);
 }
 
 }  // namespace

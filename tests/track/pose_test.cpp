@@ -2,9 +2,13 @@
 // warped with known poses, blurred (sigma 0.8 px) and noised (sigma 2 grey levels), detected at
 // full resolution without edge refinement: rotation within
 // 0.5 degrees and translation within 1% of the distance, from frontal (the ambiguous case) to 75
-// degrees of tilt and from 20 pixels to most of the frame. And the projection matrix against
-// OpenCV's own projection.
+// degrees of tilt and from 20 pixels to most of the frame. The choice between the two planar
+// candidates starts, as in the tracker, from the previous pose predicted to this frame, so from a
+// prior that is off by the prediction's measured error (docs/bench/tracking.md), turned towards the
+// wrong candidate (the worst direction); a prior turned past half-way picks the wrong one, so the
+// choice is the prior's. And the projection matrix against OpenCV's own projection.
 #include "engine/track/camera_projection.h"
+#include "engine/track/pose_velocity.h"
 #include "engine/track/tag_pose.h"
 
 #include <gtest/gtest.h>
@@ -62,12 +66,37 @@ cv::Mat photograph(const cv::Matx33d& r, const cv::Vec3d& t, unsigned seed) {
     return image;
 }
 
+// The p95 error of the pose the tracker's candidate choice starts from: the previous pose predicted
+// to this frame by the tracked velocity, on the demo camera, at the worst pose age of the bench's
+// prediction table (docs/bench/tracking.md, "Pose prediction"), rounded up.
+constexpr double kPriorErrorDegrees = 1.0;
+constexpr double kPriorErrorMm = 5.0;
+
 struct PoseError {
     double degrees;
     double relativeTranslation;
 };
 
-std::optional<PoseError> measure(double tiltDegrees, double pixels, unsigned seed, bool* ambiguous = nullptr) {
+// The true pose turned by `degrees` towards `wrong` (about any axis when the two coincide) and
+// moved by `mm` along the line of sight.
+Pose priorOff(const Pose& truth, const Pose& wrong, double degrees, double mm) {
+    cv::Vec3d axis = rotationVector(truth.rotation.t() * wrong.rotation);
+    axis = cv::norm(axis) > 1e-9 ? axis / cv::norm(axis) : cv::Vec3d(0.6, 0.8, 0);
+    Pose prior = truth;
+    prior.rotation = truth.rotation * rotationFromVector(axis * (degrees * std::numbers::pi / 180));
+    prior.translation += truth.translation * (1e-3 * mm / cv::norm(truth.translation));
+    return prior;
+}
+
+struct Measurement {
+    PoseError error;
+    bool ambiguous;
+    double separationDegrees;  // between the two planar candidates
+};
+
+// The tag at `tiltDegrees` and `pixels` wide, its pose chosen from a prior `priorDegrees` off the
+// truth towards the wrong candidate. nullopt: the tag was not found.
+std::optional<Measurement> measure(double tiltDegrees, double pixels, unsigned seed, double priorDegrees = kPriorErrorDegrees) {
     const cv::Matx33d r = rotationX(180 + tiltDegrees);  // the tag faces the camera: its z towards -z_camera
     const double distance = camera().fx() * kTagSize / pixels;
     const cv::Vec3d t(0.01, -0.005, distance);
@@ -77,21 +106,24 @@ std::optional<PoseError> measure(double tiltDegrees, double pixels, unsigned see
     settings.refineEdges = false;
     const std::vector<TagDetection> found = TagDetector(settings).detect(image);
     if (found.size() != 1 || found[0].id != 0) return std::nullopt;
-    const TagPose pose = estimateTagPose(found[0], camera(), {kTagSize, 1.0}, Pose{r, t, 0});
-    if (ambiguous) *ambiguous = pose.ambiguous;
-    return PoseError{rotationAngle(pose.chosen.rotation, r) * 180 / std::numbers::pi,
-                     cv::norm(pose.chosen.translation - t) / cv::norm(t)};
+    const Pose truth{r, t, 0};
+    const TagPose candidates = estimateTagPose(found[0], camera(), {kTagSize, 1.0});
+    const bool chosenIsRight = rotationAngle(candidates.chosen.rotation, r) <= rotationAngle(candidates.other.rotation, r);
+    const Pose& wrong = chosenIsRight ? candidates.other : candidates.chosen;
+    const TagPose pose = estimateTagPose(found[0], camera(), {kTagSize, 1.0}, priorOff(truth, wrong, priorDegrees, kPriorErrorMm));
+    return Measurement{{rotationAngle(pose.chosen.rotation, r) * 180 / std::numbers::pi, cv::norm(pose.chosen.translation - t) / cv::norm(t)},
+                       pose.ambiguous,
+                       rotationAngle(candidates.chosen.rotation, candidates.other.rotation) * 180 / std::numbers::pi};
 }
 
 TEST(TagPose, TiltSweepFromFrontalToSeventyFiveDegrees) {
     for (double tilt : {0.0, 15.0, 30.0, 45.0, 60.0, 75.0}) {
-        bool ambiguous = false;
-        const std::optional<PoseError> e = measure(tilt, 160, static_cast<unsigned>(tilt) + 1, &ambiguous);
-        ASSERT_TRUE(e.has_value()) << "tag not found at " << tilt << " degrees";
-        std::printf("tilt %2.0f deg: rotation %.3f deg, translation %.3f%%%s\n", tilt, e->degrees, 100 * e->relativeTranslation,
-                    ambiguous ? " (ambiguous)" : "");
-        EXPECT_LT(e->degrees, 0.5) << tilt;
-        EXPECT_LT(e->relativeTranslation, 0.01) << tilt;
+        const std::optional<Measurement> m = measure(tilt, 160, static_cast<unsigned>(tilt) + 1);
+        ASSERT_TRUE(m.has_value()) << "tag not found at " << tilt << " degrees";
+        std::printf("tilt %2.0f deg: rotation %.3f deg, translation %.3f%%, candidates %.2f deg apart%s\n", tilt, m->error.degrees,
+                    100 * m->error.relativeTranslation, m->separationDegrees, m->ambiguous ? " (ambiguous)" : "");
+        EXPECT_LT(m->error.degrees, 0.5) << tilt;
+        EXPECT_LT(m->error.relativeTranslation, 0.01) << tilt;
     }
 }
 
@@ -102,20 +134,32 @@ TEST(TagPose, SizeSweepFromTwentyPixelsToMostOfTheFrame) {
     // about 40 degrees / N. Below 100 px no detector reaches 0.5 degrees: there the bound is
     // 100 degrees / N (2.5 times the estimate), and 0.5 degrees from 100 px up.
     for (double pixels : {20.0, 40.0, 100.0, 200.0, 380.0}) {
-        const std::optional<PoseError> e = measure(30, pixels, static_cast<unsigned>(pixels));
-        ASSERT_TRUE(e.has_value()) << "tag not found at " << pixels << " px";
-        std::printf("size %3.0f px: rotation %.3f deg, translation %.3f%%\n", pixels, e->degrees, 100 * e->relativeTranslation);
-        EXPECT_LT(e->degrees, pixels >= 100 ? 0.5 : 100.0 / pixels) << pixels;
-        EXPECT_LT(e->relativeTranslation, 0.01) << pixels;
+        const std::optional<Measurement> m = measure(30, pixels, static_cast<unsigned>(pixels));
+        ASSERT_TRUE(m.has_value()) << "tag not found at " << pixels << " px";
+        std::printf("size %3.0f px: rotation %.3f deg, translation %.3f%%\n", pixels, m->error.degrees, 100 * m->error.relativeTranslation);
+        EXPECT_LT(m->error.degrees, pixels >= 100 ? 0.5 : 100.0 / pixels) << pixels;
+        EXPECT_LT(m->error.relativeTranslation, 0.01) << pixels;
     }
 }
 
 TEST(TagPose, AFrontalViewIsFlaggedAmbiguousAndATiltedOneIsNot) {
-    bool frontal = false, tilted = true;
-    ASSERT_TRUE(measure(0, 160, 3, &frontal).has_value());
-    ASSERT_TRUE(measure(45, 160, 4, &tilted).has_value());
-    EXPECT_TRUE(frontal);
-    EXPECT_FALSE(tilted);
+    const std::optional<Measurement> frontal = measure(0, 160, 3), tilted = measure(45, 160, 4);
+    ASSERT_TRUE(frontal.has_value());
+    ASSERT_TRUE(tilted.has_value());
+    EXPECT_TRUE(frontal->ambiguous);
+    EXPECT_FALSE(tilted->ambiguous);
+}
+
+TEST(TagPose, APriorTurnedPastHalfWayPicksTheOtherCandidate) {
+    // The choice is the prior's: at 30 degrees of tilt the candidates are far apart, and a prior
+    // turned three quarters of the way towards the wrong one gets the wrong one.
+    const std::optional<Measurement> right = measure(30, 160, 5);
+    ASSERT_TRUE(right.has_value());
+    ASSERT_GT(right->separationDegrees, 8 * kPriorErrorDegrees);
+    const std::optional<Measurement> wrong = measure(30, 160, 5, 0.75 * right->separationDegrees);
+    ASSERT_TRUE(wrong.has_value());
+    EXPECT_LT(right->error.degrees, 0.5);
+    EXPECT_GT(wrong->error.degrees, 0.5 * right->separationDegrees);
 }
 
 TEST(CameraProjection, LandsExactlyWhereOpenCvProjects) {
