@@ -33,6 +33,7 @@ struct Options {
     std::string calib;
     std::string quality;
     std::string tracking;
+    int trackingNice = 10;
     track::DetectorSettings detector;
 };
 
@@ -150,6 +151,10 @@ int main(int argc, char** argv) {
                                     "latest for a camera or --pace")
                          ->check(CLI::IsMember({"wait", "latest"}))
                          ->needs(scene);
+    app.add_option("--tracking-nice", options.trackingNice,
+                   "the tracking thread's nice value above the renderer's: higher leaves the renderer more CPU (default 10)")
+        ->check(CLI::Range(0, 19))
+        ->needs(scene);
     track::DetectorSettings& d = options.detector;
     auto* family = app.add_option("--family", d.family, "tag family (scenes)")->needs(scene);
     auto* decimate = app.add_option("--decimate", d.decimate, "quad decimation (scenes)")->check(CLI::Range(1.0f, 16.0f))->needs(scene);
@@ -174,6 +179,7 @@ int main(int argc, char** argv) {
             if (refine->count()) o.refineEdges = d.refineEdges;
             if (sharpening->count()) o.sharpening = d.sharpening;
             if (threads->count()) o.threads = d.threads;
+            run.trackingNice = options.trackingNice;
             if (tracking->count()) {
                 run.trackingWait = options.tracking == "wait" ? apps::TrackingWait::EachFrame : apps::TrackingWait::Latest;
             }

@@ -196,7 +196,7 @@ int runScene(const SceneRunOptions& options) {
     uint64_t recompiles = 0;
 
     track::CaptureThread capture(std::move(source), {options.paceFps});
-    track::TrackingThread tracking(assets.tracker, track::MarkerMap(assets.markers), assets.calibration);
+    track::TrackingThread tracking(assets.tracker, track::MarkerMap(assets.markers), assets.calibration, {options.trackingNice});
     const TrackingWait wait = options.trackingWait.value_or(
         capture.source().live() || options.paceFps > 0 ? TrackingWait::Latest : TrackingWait::EachFrame);
     RunStats stats;

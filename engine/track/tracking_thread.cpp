@@ -1,10 +1,32 @@
 #include "engine/track/tracking_thread.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 namespace phantom::track {
 
-TrackingThread::TrackingThread(const TrackerSettings& settings, MarkerMap map, Calibration calibration)
+namespace {
+
+// Linux gives each thread its own nice value: this lowers the calling thread's priority only. A
+// failure (a sandbox refusing it) leaves the priority as it was, which costs frame time, not
+// correctness.
+void lowerPriority(int niceness) {
+    if (niceness <= 0) return;
+    const auto thread = static_cast<id_t>(syscall(SYS_gettid));
+    errno = 0;
+    const int current = getpriority(PRIO_PROCESS, thread);
+    if (errno == 0) setpriority(PRIO_PROCESS, thread, current + niceness);
+}
+
+}  // namespace
+
+TrackingThread::TrackingThread(const TrackerSettings& settings, MarkerMap map, Calibration calibration,
+                               const TrackingThreadOptions& options)
     : tracker_(settings, std::move(map), std::move(calibration)) {
-    thread_ = std::thread([this] { run(); });
+    thread_ = std::thread([this, niceness = options.niceness] { run(niceness); });
 }
 
 TrackingThread::~TrackingThread() {
@@ -26,7 +48,8 @@ void TrackingThread::submit(TrackingJob job) {
     changed_.notify_all();
 }
 
-void TrackingThread::run() {
+void TrackingThread::run(int niceness) {
+    lowerPriority(niceness);
     for (;;) {
         TrackingJob job;
         {

@@ -3,6 +3,11 @@
 // before the thread got to it is skipped, and counted) and publishes its result. The renderer reads
 // the newest result without waiting (latest()), or, where a run must repeat exactly, waits for the
 // result of the frame it is about to draw (waitFor()).
+//
+// The thread runs at a lower scheduling priority (a higher nice value) than the renderer: on a
+// machine whose cores the renderer keeps busy (lavapipe on 2 cores) a full-resolution detection
+// would otherwise take its time from the frames; at low priority it takes the time the renderer
+// leaves, and the pose gets older instead (the prediction bridges that, render_pose.h).
 #pragma once
 
 #include "engine/track/tracker.h"
@@ -40,10 +45,14 @@ struct TrackingCounts {
     double busySeconds = 0;  // time spent in Tracker::track
 };
 
+struct TrackingThreadOptions {
+    int niceness = 10;  // added to the caller's nice value (Linux: per thread); 0 keeps the caller's priority
+};
+
 class TrackingThread {
 public:
     // Throws std::invalid_argument for bad tracker settings (Tracker), on the caller's thread.
-    TrackingThread(const TrackerSettings& settings, MarkerMap map, Calibration calibration);
+    TrackingThread(const TrackerSettings& settings, MarkerMap map, Calibration calibration, const TrackingThreadOptions& options = {});
     ~TrackingThread();  // stops the thread after the frame in progress, if any, and joins it
     TrackingThread(const TrackingThread&) = delete;
     TrackingThread& operator=(const TrackingThread&) = delete;
@@ -58,7 +67,7 @@ public:
     TrackingCounts counts() const;
 
 private:
-    void run();
+    void run(int niceness);
     void rethrowLocked() const;
 
     Tracker tracker_;

@@ -66,10 +66,11 @@ cv::Mat photograph(const cv::Matx33d& r, const cv::Vec3d& t, unsigned seed) {
     return image;
 }
 
-// The p95 error of the pose the tracker's candidate choice starts from: the previous pose predicted
-// to this frame by the tracked velocity, on the demo camera, at the worst pose age of the bench's
-// prediction table (docs/bench/tracking.md, "Pose prediction"), rounded up.
-constexpr double kPriorErrorDegrees = 1.0;
+// The error of the pose the tracker's candidate choice starts from: the previous pose predicted to
+// this frame by the tracked velocity. The largest p95 of the bench's prediction table on the demo
+// camera (docs/bench/tracking.md, "Pose prediction": up to 6 frames old, smoothed or not; 0.43
+// degrees and 4.75 mm), rounded up.
+constexpr double kPriorErrorDegrees = 0.5;
 constexpr double kPriorErrorMm = 5.0;
 
 struct PoseError {
