@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
                          ->check(CLI::IsMember({"wait", "latest"}))
                          ->needs(scene);
     app.add_option("--tracking-nice", options.trackingNice,
-                   "the tracking thread's nice value above the renderer's: higher leaves the renderer more CPU (default 10)")
+                   "with --tracking latest, the tracking thread's nice value above the renderer's: higher leaves the renderer more CPU (default 10)")
         ->check(CLI::Range(0, 19))
         ->needs(scene);
     track::DetectorSettings& d = options.detector;

@@ -196,9 +196,11 @@ int runScene(const SceneRunOptions& options) {
     uint64_t recompiles = 0;
 
     track::CaptureThread capture(std::move(source), {options.paceFps});
-    track::TrackingThread tracking(assets.tracker, track::MarkerMap(assets.markers), assets.calibration, {options.trackingNice});
     const TrackingWait wait = options.trackingWait.value_or(
         capture.source().live() || options.paceFps > 0 ? TrackingWait::Latest : TrackingWait::EachFrame);
+    // A renderer that waits for the tracking gains nothing from lowering its priority.
+    track::TrackingThread tracking(assets.tracker, track::MarkerMap(assets.markers), assets.calibration,
+                                   {wait == TrackingWait::Latest ? options.trackingNice : 0});
     RunStats stats;
     TrackingStats trackingStats;
     std::map<uint64_t, std::chrono::steady_clock::time_point> captured;
@@ -271,6 +273,11 @@ int runScene(const SceneRunOptions& options) {
                 static_cast<unsigned long>(counts.skipped), static_cast<unsigned long>(trackingStats.withoutPose()),
                 trackingStats.medianAgeFrames());
     if (const int failed = validationVerdict(context, "phantom-hmd")) return failed;
+    if (rendered > 0 && trackingStats.withoutPose() == rendered) {
+        std::fprintf(stderr, "phantom-hmd: input '%s': no tracking result arrived within the %u frames (tracking takes longer "
+                             "than the run: more --frames, or --tracking wait); virtual content stayed hidden\n", input.c_str(), rendered);
+        return kExitRuntimeFailure;
+    }
     if (rendered > 0 && tracked == 0) {
         std::fprintf(stderr, "phantom-hmd: input '%s': no marker of the scene (ids", input.c_str());
         for (const track::MappedTag& tag : assets.markers) std::fprintf(stderr, " %d", tag.id);

@@ -44,7 +44,7 @@ struct SceneRunOptions {
     // Unset: EachFrame for a file or the demo camera read frame by frame (such a run is repeatable
     // by design), Latest for a live camera or a file played --pace'd as one.
     std::optional<TrackingWait> trackingWait;
-    int trackingNice = 10;  // the tracking thread's nice value above the renderer's (TrackingThreadOptions)
+    int trackingNice = 10;  // the tracking thread's nice value above the renderer's with Latest (TrackingThreadOptions)
 };
 
 int runScene(const SceneRunOptions& options);
