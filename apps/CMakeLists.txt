@@ -24,6 +24,8 @@ target_link_libraries(phantom-hmd PRIVATE phantom_scene_runtime)
 add_executable(phantom-conformance
   phantom-conformance/case_aliasing.cpp
   phantom-conformance/case_async_vertex.cpp
+  phantom-conformance/camera_path.cpp
+  phantom-conformance/case_camera_bgr_upload.cpp
   phantom-conformance/case_camera_undistort.cpp
   phantom-conformance/case_fire_bad_input.cpp
   phantom-conformance/case_fire_groups.cpp

@@ -1,23 +1,23 @@
-// The camera upload pass's cost per frame: the host's write of a BGR8 camera frame into the
-// staging ring (conversion to RGBA8 included), then on the GPU the upload copy on the transfer lane
-// and either the linearisation or the undistortion on the async-compute lane, from the executor's
-// per-pass timestamps. Medians over 100 frames (after 10 warm-up frames), two frames in flight,
-// at 640x480 and 1280x720. Prints a markdown table.
+// The camera path's cost per frame, from OpenCV's BGR8 rows to the linear RGBA16F frame the
+// lighting draws on: the host's write into the staging ring (widening to 4-byte texels where the
+// device samples no 3-byte format) and the recording and submission of the frame (CPU), then on
+// the GPU the upload copy on the transfer lane and the pass that samples the sRGB camera image
+// into the frame, either as it is or undistorted, from the executor's per-pass timestamps.
+// Medians over 100 frames (after 10 warm-up frames), two frames in flight, at 640x480 and
+// 1280x720. Prints a markdown table; "passes" lists the GPU passes, "GPU total" is their sum.
 // The undistortion uses OpenCV's reference calibration of its chessboard set (tests/data/calib),
 // its camera matrix scaled to each size: a realistic remap table, not a calibration of that size.
 // Usage: phantom_camera_upload_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
 #include "bench/gpu_bench_main.h"
 #include "engine/track/calibration.h"
 #include "engine/track/undistort_map.h"
-#include "passes/camera_linearize.h"
-#include "passes/camera_staging_ring.h"
 #include "passes/camera_undistort.h"
 #include "passes/camera_upload.h"
+#include "passes/fullscreen_image.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +29,7 @@ using namespace phantom::graph;
 constexpr int kWarmupFrames = 10;
 constexpr int kMeasuredFrames = 100;
 constexpr uint32_t kFramesInFlight = 2;
+constexpr VkFormat kFrameFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 double median(std::vector<double> values) {
     if (values.empty()) return 0.0;
@@ -38,7 +39,8 @@ double median(std::vector<double> values) {
 }
 
 struct Figures {
-    double writeMs = 0, uploadMs = 0, convertMs = 0;
+    double writeMs = 0, submitMs = 0, gpuMs = 0;
+    std::string passes;  // "name ms, ..."
 };
 
 // A camera-like BGR8 frame: gradients with texture, so nothing is trivially compressible.
@@ -56,46 +58,57 @@ std::vector<uint8_t> cameraFrame(uint32_t width, uint32_t height) {
 }
 
 Figures measure(vk::Context& context, uint32_t width, uint32_t height, passes::CameraUndistortPass* undistort) {
-    passes::CameraStagingRing ring(context, width, height, kFramesInFlight);
-    passes::CameraLinearizePass linearize(context);
+    passes::CameraUpload upload(context, width, height, kFramesInFlight, passes::PixelLayout::BGR8);
+    passes::FullscreenImagePass background(context, kFrameFormat, 0, "camera_background");
     GraphBuilder graph;
-    const ResourceRef encoded = passes::addCameraUpload(graph, ring.import(graph), width, height);
-    const ResourceRef linear = undistort ? undistort->add(graph, encoded) : linearize.add(graph, encoded, width, height);
-    // Stands in for the lighting passes that read camera_linear, so nothing is culled.
-    graph.addPass("camera_consumer", QueueClass::Compute, true, [&](PassBuilder& pass) {
-        pass.read(linear, Access::StorageReadCompute);
+    const ResourceRef camera = upload.add(graph);
+    const ResourceRef target = graph.createImage("frame_linear", {kFrameFormat, width, height, 1, false});
+    const ResourceRef frame = undistort ? undistort->add(graph, camera, target) : background.add(graph, camera, target);
+    // Stands in for the lighting passes that draw on the frame, so nothing is culled.
+    graph.addPass("frame_consumer", QueueClass::Compute, false, [&](PassBuilder& pass) {
+        pass.read(frame, Access::SampledCompute);
         pass.sideEffect();
     });
 
     Executor executor(context, kFramesInFlight);
     executor.setGraph(graph.take());
-    const std::string convertName = undistort ? "camera_undistort" : "camera_linearize";
-    std::optional<size_t> uploadPass, convertPass;
-    for (size_t i = 0; i < executor.compiled().passes.size(); ++i) {
-        if (executor.compiled().passes[i].name == "camera_upload") uploadPass = i;
-        if (executor.compiled().passes[i].name == convertName) convertPass = i;
-    }
-    const std::vector<uint8_t> frame = cameraFrame(width, height);
-    std::vector<double> writeMs, uploadMs, convertMs;
+    const std::vector<uint8_t> bgr = cameraFrame(width, height);
+    std::vector<double> writeMs, submitMs;
+    std::vector<std::vector<double>> passMs(executor.compiled().passes.size());
     std::vector<FrameTiming> timings;
     for (int f = 0; f < kWarmupFrames + kMeasuredFrames; ++f) {
         const uint32_t slot = executor.beginFrame();
         const auto start = std::chrono::steady_clock::now();
-        ring.write(slot, frame.data(), size_t{width} * 3, passes::PixelLayout::BGR8);
+        upload.write(slot, bgr.data(), size_t{width} * 3);
         const auto written = std::chrono::steady_clock::now();
-        if (f >= kWarmupFrames) writeMs.push_back(std::chrono::duration<double, std::milli>(written - start).count());
-        ring.bind(executor, slot);
+        upload.bind(executor, slot);
         executor.submitFrame();
+        const auto submitted = std::chrono::steady_clock::now();
+        if (f >= kWarmupFrames) {
+            writeMs.push_back(std::chrono::duration<double, std::milli>(written - start).count());
+            submitMs.push_back(std::chrono::duration<double, std::milli>(submitted - written).count());
+        }
         for (FrameTiming& t : executor.takeTimings()) timings.push_back(std::move(t));
     }
     executor.finish();
     for (FrameTiming& t : executor.takeTimings()) timings.push_back(std::move(t));
     for (const FrameTiming& t : timings) {
         if (t.frameIndex < kWarmupFrames) continue;
-        if (uploadPass && t.passGpuMs[*uploadPass]) uploadMs.push_back(*t.passGpuMs[*uploadPass]);
-        if (convertPass && t.passGpuMs[*convertPass]) convertMs.push_back(*t.passGpuMs[*convertPass]);
+        for (size_t p = 0; p < passMs.size(); ++p) {
+            if (t.passGpuMs[p]) passMs[p].push_back(*t.passGpuMs[p]);
+        }
     }
-    return {median(writeMs), median(uploadMs), median(convertMs)};
+    Figures figures{median(writeMs), median(submitMs), 0.0, ""};
+    for (size_t p = 0; p < passMs.size(); ++p) {
+        const std::string& name = executor.compiled().passes[p].name;
+        if (passMs[p].empty() || name == "frame_consumer") continue;
+        const double ms = median(passMs[p]);
+        figures.gpuMs += ms;
+        char text[96];
+        std::snprintf(text, sizeof(text), "%s%s %.3f", figures.passes.empty() ? "" : ", ", name.c_str(), ms);
+        figures.passes += text;
+    }
+    return figures;
 }
 
 }  // namespace
@@ -104,12 +117,14 @@ int main(int argc, char** argv) {
     return phantom::bench::runGpuBench(argc, argv, "phantom_camera_upload_bench", [](vk::Context& context) {
         const track::Calibration reference =
             track::readCalibration(std::string(PHANTOM_BENCH_DATA) + "/calib/left_intrinsics.yml");
-        std::printf("# Camera upload pass\n\nDevice: %s. Median of %d frames (%d in flight) after %d warm-up frames; "
-                    "GPU times from the executor's per-pass timestamps; host write: BGR8 rows into the staging ring "
-                    "(converted to RGBA8).\n\n",
-                    context.deviceName().c_str(), kMeasuredFrames, kFramesInFlight, kWarmupFrames);
-        std::printf("| size | path | host write ms | upload copy ms | linearize / undistort ms | GPU total ms |\n");
-        std::printf("|---|---|---|---|---|---|\n");
+        std::printf("# Camera path: BGR8 camera frame to the linear frame\n\nDevice: %s. Camera image: %s. Median of %d "
+                    "frames (%d in flight) after %d warm-up frames; GPU times from the executor's per-pass timestamps; "
+                    "host write: BGR8 rows into the staging ring; submit: recording and submitting the frame.\n\n",
+                    context.deviceName().c_str(),
+                    passes::chooseCameraImageFormat(passes::PixelLayout::BGR8, context).name, kMeasuredFrames,
+                    kFramesInFlight, kWarmupFrames);
+        std::printf("| size | path | host write ms | submit ms | CPU total ms | GPU passes ms | GPU total ms |\n");
+        std::printf("|---|---|---|---|---|---|---|\n");
         for (const auto& [width, height] : {std::pair{640u, 480u}, std::pair{1280u, 720u}}) {
             track::Calibration calibration = reference;
             const double sx = double(width) / reference.width, sy = double(height) / reference.height;
@@ -117,12 +132,13 @@ int main(int argc, char** argv) {
             calibration.cameraMatrix(1, 1) *= sy, calibration.cameraMatrix(1, 2) *= sy;
             calibration.width = int(width), calibration.height = int(height);
             const track::UndistortMap map = track::computeUndistortMap(calibration);
-            passes::CameraUndistortPass undistort(context, width, height, map.sourcePositions);
+            const VkFormat targets[] = {kFrameFormat};
+            passes::CameraUndistortPass undistort(context, width, height, map.sourcePositions, targets);
             for (passes::CameraUndistortPass* path : {static_cast<passes::CameraUndistortPass*>(nullptr), &undistort}) {
                 const Figures f = measure(context, width, height, path);
-                std::printf("| %ux%u | %s | %.3f | %.3f | %.3f | %.3f |\n", width, height,
-                            path ? "upload + undistort" : "upload + linearize", f.writeMs, f.uploadMs, f.convertMs,
-                            f.uploadMs + f.convertMs);
+                std::printf("| %ux%u | %s | %.3f | %.3f | %.3f | %s | %.3f |\n", width, height,
+                            path ? "undistorted" : "as it is", f.writeMs, f.submitMs, f.writeMs + f.submitMs,
+                            f.passes.c_str(), f.gpuMs);
             }
         }
     });

@@ -1,5 +1,6 @@
 #include "passes/camera_staging_ring.h"
 
+#include <bit>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -12,13 +13,35 @@ size_t bytesPerPixel(PixelLayout layout) { return layout == PixelLayout::RGBA8 ?
 
 const char* layoutName(PixelLayout layout) { return layout == PixelLayout::RGBA8 ? "RGBA8" : "BGR8"; }
 
+// 3-byte pixels to 4-byte texels, channels in place, alpha 255. Each pixel is read as a 4-byte
+// word (its 3 bytes and the next pixel's first), so the compiler can vectorise the loop; the
+// row's last pixel, whose fourth byte may lie past the row, is read byte by byte.
+void widenRow(const uint8_t* in, uint8_t* out, uint32_t width) {
+    constexpr uint32_t kAlpha = 0xFF000000u;  // little-endian: the fourth byte
+    static_assert(std::endian::native == std::endian::little);
+    for (uint32_t x = 0; x + 1 < width; ++x) {
+        uint32_t word;
+        std::memcpy(&word, in + 3 * size_t{x}, 4);
+        word = (word & 0x00FFFFFFu) | kAlpha;
+        std::memcpy(out + 4 * size_t{x}, &word, 4);
+    }
+    const size_t last = width - 1;
+    std::memcpy(out + 4 * last, in + 3 * last, 3);
+    out[4 * last + 3] = 255;
+}
+
 }  // namespace
 
-CameraStagingRing::CameraStagingRing(const vk::Context& context, uint32_t width, uint32_t height, uint32_t slots)
-    : width_(width), height_(height) {
+CameraStagingRing::CameraStagingRing(const vk::Context& context, uint32_t width, uint32_t height, uint32_t slots,
+                                     PixelLayout layout, uint32_t bytesPerTexel)
+    : width_(width), height_(height), layout_(layout), bytesPerTexel_(bytesPerTexel) {
     if (width == 0 || height == 0) throw std::invalid_argument("camera staging ring: the frame size must not be zero");
     if (slots == 0) throw std::invalid_argument("camera staging ring: it needs at least one slot");
-    const VkDeviceSize frameBytes = VkDeviceSize{width} * height * 4;
+    if (bytesPerTexel != 4 && (bytesPerTexel != 3 || layout != PixelLayout::BGR8)) {
+        throw std::invalid_argument("camera staging ring: " + std::string(layoutName(layout)) + " frames do not fit " +
+                                    std::to_string(bytesPerTexel) + "-byte texels");
+    }
+    const VkDeviceSize frameBytes = VkDeviceSize{width} * height * bytesPerTexel;
     for (uint32_t i = 0; i < slots; ++i) {
         buffers_.emplace_back(context, vk::BufferInfo{frameBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::HostAccess::Upload, {}},
                               "camera_staging#" + std::to_string(i));
@@ -33,32 +56,28 @@ graph::ResourceRef CameraStagingRing::import(graph::GraphBuilder& graph) {
     return ref;
 }
 
-void CameraStagingRing::write(uint32_t slot, const uint8_t* pixels, size_t rowBytes, PixelLayout layout) {
+void CameraStagingRing::write(uint32_t slot, const uint8_t* pixels, size_t rowBytes) {
     if (slot >= buffers_.size()) {
         throw std::invalid_argument("camera staging ring: slot " + std::to_string(slot) + " out of range (" +
                                     std::to_string(buffers_.size()) + " slots)");
     }
     if (pixels == nullptr) throw std::invalid_argument("camera staging ring: the camera frame has no pixels");
-    const size_t sourceRow = size_t{width_} * bytesPerPixel(layout);
+    const size_t sourceRow = size_t{width_} * bytesPerPixel(layout_);
     if (rowBytes < sourceRow) {
-        throw std::invalid_argument("camera staging ring: " + std::string(layoutName(layout)) + " rows of " +
+        throw std::invalid_argument("camera staging ring: " + std::string(layoutName(layout_)) + " rows of " +
                                     std::to_string(rowBytes) + " bytes are shorter than a " + std::to_string(width_) +
                                     "-pixel row (" + std::to_string(sourceRow) + " bytes)");
     }
     auto* target = static_cast<uint8_t*>(buffers_[slot].mapped());
-    const size_t targetRow = size_t{width_} * 4;
+    const size_t targetRow = size_t{width_} * bytesPerTexel_;
+    const bool widen = targetRow != sourceRow;
     for (uint32_t y = 0; y < height_; ++y) {
         const uint8_t* in = pixels + y * rowBytes;
         uint8_t* out = target + y * targetRow;
-        if (layout == PixelLayout::RGBA8) {
+        if (widen) {
+            widenRow(in, out, width_);
+        } else {
             std::memcpy(out, in, targetRow);
-            continue;
-        }
-        for (uint32_t x = 0; x < width_; ++x, in += 3, out += 4) {
-            out[0] = in[2];
-            out[1] = in[1];
-            out[2] = in[0];
-            out[3] = 255;
         }
     }
 }

@@ -1,13 +1,15 @@
 // The camera frames' way onto the GPU: one host-visible staging buffer per frame in flight, each
-// holding one frame as the tightly packed RGBA8 rows the camera upload pass copies into an image.
+// holding one frame as tightly packed rows of the camera image's texels (passes/camera_format.h).
 // The host writes a slot only after the executor handed that slot back (beginFrame), so a frame
-// being copied is never overwritten. Cameras and OpenCV deliver 3-channel BGR rows with padding;
-// write() converts them on the way in, so an app hands over cv::Mat data as it is.
+// being copied is never overwritten. Cameras and OpenCV deliver rows with padding; write() drops
+// it, and widens 3-byte pixels with an alpha byte where the image has 4-byte texels. It never
+// reorders channels: the image view does that on the GPU.
 #pragma once
 
 #include "engine/graph/builder.h"
 #include "engine/graph/execute.h"
 #include "engine/vk/resources.h"
+#include "passes/camera_format.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -15,17 +17,17 @@
 
 namespace phantom::passes {
 
-enum class PixelLayout { RGBA8, BGR8 };  // BGR8: OpenCV's CV_8UC3 order, written with alpha 255
-
 class CameraStagingRing {
 public:
-    CameraStagingRing(const vk::Context& context, uint32_t width, uint32_t height, uint32_t slots);
+    // Throws std::invalid_argument for a zero size, no slots, or RGBA8 frames into 3-byte texels.
+    CameraStagingRing(const vk::Context& context, uint32_t width, uint32_t height, uint32_t slots, PixelLayout layout,
+                      uint32_t bytesPerTexel);
 
     // Declares the staging buffer as an import of `graph` ("camera_staging"); call once per graph.
     graph::ResourceRef import(graph::GraphBuilder& graph);
-    // Fills `slot` with one frame of `height` rows, `rowBytes` apart. Throws std::invalid_argument
-    // for a slot out of range, a null image or rows shorter than the frame's width.
-    void write(uint32_t slot, const uint8_t* pixels, size_t rowBytes, PixelLayout layout);
+    // Fills `slot` with one frame of `height` rows in the ring's layout, `rowBytes` apart. Throws
+    // std::invalid_argument for a slot out of range, a null image or rows shorter than the frame's width.
+    void write(uint32_t slot, const uint8_t* pixels, size_t rowBytes);
     // Binds `slot`'s buffer to the import of the graph last declared with import().
     void bind(graph::Executor& executor, uint32_t slot) const;
 
@@ -36,6 +38,8 @@ public:
 private:
     uint32_t width_;
     uint32_t height_;
+    PixelLayout layout_;
+    uint32_t bytesPerTexel_;
     std::vector<vk::Buffer> buffers_;
     uint32_t importId_ = ~0u;
 };

@@ -13,8 +13,8 @@ using namespace phantom::graph;
 
 namespace {
 
-// The table is written once on the graphics queue and read on whichever family runs the compute
-// lane, so it is shared concurrently by all families rather than handed over each frame.
+// The table is written once on the graphics queue; it is shared concurrently by all families so
+// that any lane may read it without an ownership transfer.
 vk::Image createTable(const vk::Context& context, uint32_t width, uint32_t height, std::span<const float> positions) {
     if (positions.size() != size_t{width} * height * 2) {
         throw std::invalid_argument("camera undistortion: the remap table holds " + std::to_string(positions.size()) +
@@ -36,41 +36,61 @@ vk::Image createTable(const vk::Context& context, uint32_t width, uint32_t heigh
                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, families},
                     "camera_undistort.source_positions");
     vk::uploadImageOnce(context, table, std::as_bytes(positions), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT);
     return table;
+}
+
+vk::GraphicsPipelineDesc pipelineDesc(VkFormat targetFormat) {
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "fullscreen.vert";
+    desc.fragmentShader = "camera_undistort.frag";
+    desc.colorFormats = {targetFormat};
+    return desc;
 }
 
 }  // namespace
 
 CameraUndistortPass::CameraUndistortPass(const vk::Context& context, uint32_t width, uint32_t height,
-                                         std::span<const float> sourcePositions)
+                                         std::span<const float> sourcePositions, std::span<const VkFormat> targetFormats)
     : width_(width),
       height_(height),
       sourcePositions_(createTable(context, width, height, sourcePositions)),
+      sampler_(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, "camera_undistort.sampler"),
       layout_(context,
-              {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-               {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
-              0, 0, "camera_undistort.layout"),
-      pipeline_(context, layout_, "camera_undistort.comp", "camera_undistort") {}
+              {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+               {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, VK_SHADER_STAGE_FRAGMENT_BIT}},
+              0, 0, "camera_undistort.layout") {
+    for (VkFormat format : targetFormats) {
+        if (pipelines_.count(format)) continue;
+        pipelines_.emplace(format, vk::Pipeline(context, layout_, pipelineDesc(format), "camera_undistort"));
+    }
+}
 
-ResourceRef CameraUndistortPass::add(GraphBuilder& graph, ResourceRef encoded) {
-    ResourceRef linear;
-    graph.addPass("camera_undistort", QueueClass::Compute, true, [&](PassBuilder& pass) {
-        pass.read(encoded, Access::StorageReadCompute);
-        linear = pass.write(pass.createImage("camera_linear", {VK_FORMAT_R16G16B16A16_SFLOAT, width_, height_, 1, false}),
-                            Access::StorageWriteCompute);
-        return [this, source = encoded.id, target = linear.id](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
+ResourceRef CameraUndistortPass::add(GraphBuilder& graph, ResourceRef camera, ResourceRef target, const std::string& name) {
+    const ImageDesc& targetDesc = graph.decl().resources.at(target.id).image;
+    const auto pipeline = pipelines_.find(targetDesc.format);
+    if (pipeline == pipelines_.end()) {
+        throw std::invalid_argument("camera undistortion: no pipeline for the format of the target '" +
+                                    graph.decl().resources.at(target.id).name + "'");
+    }
+    if (targetDesc.width != width_ || targetDesc.height != height_) {
+        throw std::invalid_argument("camera undistortion: the target '" + graph.decl().resources.at(target.id).name +
+                                    "' is not the remap table's size");
+    }
+    graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        pass.read(camera, Access::SampledFragment);
+        target = pass.write(target, Access::ColorAttachment, LoadOp::DontCare);
+        return [this, source = camera.id, handle = pipeline->second.handle()](PassContext& ctx) {
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, handle);
             vk::DescriptorPush()
-                .image(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.view(source), VK_IMAGE_LAYOUT_GENERAL)
+                .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.view(source),
+                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.handle())
                 .image(1, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, sourcePositions_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)
-                .image(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.view(target), VK_IMAGE_LAYOUT_GENERAL)
-                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
-            vkCmdDispatch(ctx.cmd, (width_ + 7) / 8, (height_ + 7) / 8, 1);
+                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
         };
     });
-    return linear;
+    return target;
 }
 
 }  // namespace phantom::passes

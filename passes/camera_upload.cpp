@@ -1,26 +1,85 @@
 #include "passes/camera_upload.h"
 
-#include "engine/graph/execute.h"
+#include "engine/vk/check.h"
+#include "engine/vk/debug.h"
+
+#include <stdexcept>
+#include <string>
 
 namespace phantom::passes {
 
 using namespace phantom::graph;
 
-ResourceRef addCameraUpload(GraphBuilder& graph, ResourceRef staging, uint32_t width, uint32_t height) {
-    ResourceRef encoded;
+namespace {
+
+constexpr VkImageUsageFlags kUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+
+}  // namespace
+
+CameraUpload::CameraUpload(const vk::Context& context, uint32_t width, uint32_t height, uint32_t slots,
+                           PixelLayout layout, const CameraImageFormat& format)
+    : device_(context.device()),
+      format_(format),
+      staging_(context, width, height, slots, layout, format.bytesPerTexel) {
+    if (context.queueFamilies().size() > 1) {
+        for (uint32_t f = 0; f < context.queueFamilies().size(); ++f) families_.push_back(f);
+    }
+    for (uint32_t i = 0; i < slots; ++i) {
+        const std::string name = "camera_image#" + std::to_string(i);
+        images_.emplace_back(context, vk::ImageInfo{format.format, width, height, 1, 1, kUsage, families_}, name);
+        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        info.image = images_.back().handle();
+        info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        info.format = format.format;
+        info.components = format.components;
+        info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkImageView view = VK_NULL_HANDLE;
+        PHANTOM_VK(vkCreateImageView(device_, &info, nullptr, &view));
+        views_.push_back(view);
+        vk::setName(context, VK_OBJECT_TYPE_IMAGE_VIEW, view, name + ".rgba_view");
+    }
+}
+
+CameraUpload::CameraUpload(const vk::Context& context, uint32_t width, uint32_t height, uint32_t slots,
+                           PixelLayout layout)
+    : CameraUpload(context, width, height, slots, layout, chooseCameraImageFormat(layout, context)) {}
+
+CameraUpload::~CameraUpload() {
+    for (VkImageView view : views_) vkDestroyImageView(device_, view, nullptr);
+}
+
+ResourceRef CameraUpload::add(GraphBuilder& graph) {
+    const ResourceRef staging = staging_.import(graph);
+    ImportDesc import;
+    import.imageUsage = kUsage;
+    import.queueFamilies = families_;
+    // Each frame overwrites the whole image, and the slot's last frame has completed (the host
+    // waited for it) before this one is recorded: its earlier content is never needed.
+    import.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+    ResourceRef image = graph.importImage("camera_image", {format_.format, width(), height(), 1, false}, import);
+    imageId_ = image.id;
     graph.addPass("camera_upload", QueueClass::Transfer, true, [&](PassBuilder& pass) {
         pass.read(staging, Access::TransferSrc);
-        encoded = pass.write(pass.createImage("camera_encoded", {VK_FORMAT_R8G8B8A8_UNORM, width, height, 1, false}),
-                             Access::TransferDst);
-        return [source = staging.id, target = encoded.id, width, height](PassContext& ctx) {
+        image = pass.write(image, Access::TransferDst);
+        return [source = staging.id, target = image.id, w = width(), h = height()](PassContext& ctx) {
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-            region.imageExtent = {width, height, 1};
+            region.imageExtent = {w, h, 1};
             vkCmdCopyBufferToImage(ctx.cmd, ctx.buffer(source), ctx.image(target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                    1, &region);
         };
     });
-    return encoded;
+    return image;
+}
+
+void CameraUpload::bind(Executor& executor, uint32_t slot) const {
+    if (imageId_ == ~0u) throw std::logic_error("camera upload: bind() before add()");
+    if (slot >= images_.size()) {
+        throw std::invalid_argument("camera upload: slot " + std::to_string(slot) + " out of range (" +
+                                    std::to_string(images_.size()) + " slots)");
+    }
+    staging_.bind(executor, slot);
+    executor.bindImage(imageId_, {images_[slot].handle(), views_[slot], images_[slot].info()});
 }
 
 }  // namespace phantom::passes

@@ -1,7 +1,8 @@
 // One image drawn over a whole colour target by a fullscreen triangle. Two of the frame's steps
-// are this: the real world behind everything (the linear camera image into the linear frame) and
-// the output encode (the linear frame into the sRGB output, which the hardware encodes on store,
-// so no 8-bit step sits inside the lighting math).
+// are this: the real world behind everything (the camera image, which its sRGB view decodes to
+// linear as it is sampled, into the linear frame, or straight into the output when nothing is
+// drawn over it) and the output encode (the linear frame into the sRGB output, which the hardware
+// encodes on store, so no 8-bit step sits inside the lighting math).
 //   reads:  the source image (sampled in fragment, same size as the target)
 //   writes: the target (colour attachment; its earlier content is not read)
 //   records: one three-vertex draw

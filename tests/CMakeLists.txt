@@ -125,3 +125,9 @@ add_executable(phantom_lighting_tests lighting/light_budget_test.cpp lighting/li
 target_include_directories(phantom_lighting_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_lighting_tests PRIVATE phantom_reference glm::glm GTest::gtest_main)
 gtest_discover_tests(phantom_lighting_tests DISCOVERY_TIMEOUT 60)
+
+# The camera image's format choice (no GPU: the device is described by what it samples).
+add_executable(phantom_camera_tests camera/camera_format_test.cpp)
+target_include_directories(phantom_camera_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_camera_tests PRIVATE phantom_passes GTest::gtest_main)
+gtest_discover_tests(phantom_camera_tests DISCOVERY_TIMEOUT 60)

@@ -24,6 +24,7 @@ std::vector<ConformanceCase> environmentLightingCases() {
 std::vector<ConformanceCase> realWorldCases() {
     return {
         {"camera_undistort_matches_opencv", runCameraUndistortMatchesOpenCv, false},
+        {"camera_bgr_upload_every_format", runCameraBgrUploadEveryFormat, false},
         {"phantom_quads_cover_duckietown_tags", runPhantomQuadsCoverDuckietownTags, false},
     };
 }

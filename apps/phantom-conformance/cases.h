@@ -47,6 +47,7 @@ CaseResult runLightingBadInput(vk::Context& context);
 CaseResult runLightBudgetUnshadowed(vk::Context& context);
 
 CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context);
+CaseResult runCameraBgrUploadEveryFormat(vk::Context& context);
 CaseResult runPhantomQuadsCoverDuckietownTags(vk::Context& context);
 
 }  // namespace phantom::conformance

@@ -1,6 +1,5 @@
 #include "apps/phantom-hmd/demo_frame.h"
 
-#include "passes/camera_upload.h"
 #include "passes/readback.h"
 
 #include <algorithm>
@@ -28,23 +27,20 @@ void generateCameraFrame(uint64_t frameIndex, uint32_t width, uint32_t height, u
 DemoFrame::DemoFrame(vk::Context& context, const DemoSize& size, uint32_t framesInFlight)
     : context_(context),
       size_(size),
-      linearize_(context),
       spin_(context),
       composite_(context, kOutputFormat, size.views > 1 ? (1u << size.views) - 1 : 0),
-      camera_(context, size.width, size.height, framesInFlight),
+      camera_(context, size.width, size.height, framesInFlight, passes::PixelLayout::RGBA8),
       cameraFrame_(size_t{size.width} * size.height * 4),
       outputs_(context, size.width, size.height, size.views, framesInFlight) {}
 
 GraphDecl DemoFrame::buildGraph() {
     GraphBuilder graph(size_.views);
-    ResourceRef stagingRef = camera_.import(graph);
     ResourceRef outputRef = outputs_.importOutput(graph);
     ResourceRef readbackRef = outputs_.importReadback(graph);
 
-    ResourceRef encoded = passes::addCameraUpload(graph, stagingRef, size_.width, size_.height);
-    ResourceRef linear = linearize_.add(graph, encoded, size_.width, size_.height);
+    ResourceRef camera = camera_.add(graph);
     ResourceRef triangle = spin_.add(graph, passes::SpinTriangle{});
-    ResourceRef composited = composite_.add(graph, linear, triangle, outputRef);
+    ResourceRef composited = composite_.add(graph, camera, triangle, outputRef);
     ResourceRef read = passes::addReadback(graph, "readback", composited, readbackRef);
     graph.markOutput(read);
     return graph.take();
@@ -53,7 +49,7 @@ GraphDecl DemoFrame::buildGraph() {
 std::chrono::steady_clock::time_point DemoFrame::prepare(Executor& executor, uint32_t slot, uint64_t frameIndex) {
     generateCameraFrame(frameIndex, size_.width, size_.height, cameraFrame_.data());
     const auto captured = std::chrono::steady_clock::now();
-    camera_.write(slot, cameraFrame_.data(), size_t{size_.width} * 4, passes::PixelLayout::RGBA8);
+    camera_.write(slot, cameraFrame_.data(), size_t{size_.width} * 4);
     camera_.bind(executor, slot);
     outputs_.bind(executor, slot);
     return captured;

@@ -1,13 +1,13 @@
-// The built-in demo: a generated camera image goes through the whole frame path (upload on the
-// transfer lane, linearisation and a GPU-animated triangle on the async-compute lane, composite
-// on the graphics lane, readback), frame after frame, with its capture time stamped.
+// The built-in demo: a generated camera image goes through the whole frame path (upload into an
+// sRGB image on the transfer lane, a GPU-animated triangle on the async-compute lane, composite on
+// the graphics lane sampling the camera image, which its view decodes to linear, and readback),
+// frame after frame, with its capture time stamped.
 #pragma once
 
 #include "apps/phantom-hmd/output_slots.h"
 #include "engine/graph/execute.h"
 #include "engine/vk/resources.h"
-#include "passes/camera_linearize.h"
-#include "passes/camera_staging_ring.h"
+#include "passes/camera_upload.h"
 #include "passes/composite.h"
 #include "passes/spin_triangle.h"
 
@@ -41,10 +41,9 @@ public:
 private:
     vk::Context& context_;
     DemoSize size_;
-    passes::CameraLinearizePass linearize_;
     passes::SpinTrianglePass spin_;
     passes::CompositePass composite_;
-    passes::CameraStagingRing camera_;
+    passes::CameraUpload camera_;
     std::vector<uint8_t> cameraFrame_;
     OutputSlots outputs_;
 };

@@ -2,7 +2,6 @@
 
 #include "engine/track/camera_projection.h"
 #include "engine/track/undistort_map.h"
-#include "passes/camera_upload.h"
 #include "passes/readback.h"
 
 #include <algorithm>
@@ -31,8 +30,9 @@ vk::Buffer hostBuffer(const vk::Context& context, const std::vector<T>& data, Vk
 std::unique_ptr<passes::CameraUndistortPass> undistortFor(const vk::Context& context, const SceneAssets& assets) {
     if (!assets.undistort) return nullptr;
     const track::UndistortMap map = track::computeUndistortMap(assets.calibration);
+    const VkFormat targets[] = {kLinearFormat, kOutputFormat};
     return std::make_unique<passes::CameraUndistortPass>(context, static_cast<uint32_t>(map.width),
-                                                         static_cast<uint32_t>(map.height), map.sourcePositions);
+                                                         static_cast<uint32_t>(map.height), map.sourcePositions, targets);
 }
 
 passes::WorldBounds worldBounds(const scene::Mesh& mesh, const glm::dmat4& worldFromModel) {
@@ -60,10 +60,10 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
       bands_(assets.bands),
       projection_(glm::mat4(track::projectionFromIntrinsics(assets.calibration.cameraMatrix, assets.calibration.width,
                                                             assets.calibration.height, assets.nearPlane))),
-      ring_(context, width_, height_, framesInFlight),
-      linearize_(context),
+      camera_(context, width_, height_, framesInFlight, passes::PixelLayout::BGR8),
       undistort_(undistortFor(context, assets)),
       background_(context, kLinearFormat, 0, "camera_background"),
+      cameraToOutput_(context, kOutputFormat, 0, "camera_background"),
       encode_(context, kOutputFormat, 0, "output_encode"),
       phantomDepth_(context, kDepthFormat),
       receiverShadow_(context, kLinearFormat, kDepthFormat),
@@ -169,20 +169,33 @@ GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
     const ResourceRef outputRef = outputs_.importOutput(graph);
     const ResourceRef readbackRef = outputs_.importReadback(graph);
 
-    const ResourceRef encoded = passes::addCameraUpload(graph, ring_.import(graph), width_, height_);
-    const ResourceRef linear = undistort_ ? undistort_->add(graph, encoded) : linearize_.add(graph, encoded, width_, height_);
-    ResourceRef frame =
-        background_.add(graph, linear, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, false}));
+    const ResourceRef camera = camera_.add(graph);
     ResourceRef out;
-    if (!state.viewFromWorld) {
-        out = encode_.add(graph, frame, outputRef);
-    } else if (lighting_) {
-        out = addVirtualLights(graph, state, addEnvironment(graph, frame), outputRef);
+    if (!state.viewFromWorld || (!lighting_ && !environmentDrawsOnCamera())) {
+        out = addRealWorld(graph, camera, outputRef, true);
     } else {
-        out = encode_.add(graph, addEnvironment(graph, frame), outputRef);
+        // The virtual lights' composite samples the camera image itself unless something drew on it
+        // or it needs undistorting first.
+        ResourceRef real = camera;
+        if (environmentDrawsOnCamera() || undistort_) {
+            real = addRealWorld(graph, camera, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, false}),
+                                false);
+        }
+        if (environmentDrawsOnCamera()) real = addEnvironment(graph, real);
+        out = lighting_ ? addVirtualLights(graph, state, real, outputRef) : encode_.add(graph, real, outputRef);
     }
     graph.markOutput(passes::addReadback(graph, "readback", out, readbackRef));
     return graph.take();
+}
+
+bool SceneFrame::environmentDrawsOnCamera() const {
+    return !receivers_.empty() || (!objects_.empty() && !lighting_);
+}
+
+// The camera image drawn over `target`: decoded by its view as it is sampled, undistorted where asked.
+ResourceRef SceneFrame::addRealWorld(GraphBuilder& graph, ResourceRef camera, ResourceRef target, bool intoOutput) {
+    if (undistort_) return undistort_->add(graph, camera, target);
+    return (intoOutput ? cameraToOutput_ : background_).add(graph, camera, target);
 }
 
 // Environment lighting: the receivers' phantom shadows on the camera pixels, and (without virtual
@@ -302,8 +315,8 @@ ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameSt
 }
 
 void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, const SceneFrameState& state) {
-    ring_.write(slot, bgr.data, bgr.step, passes::PixelLayout::BGR8);
-    ring_.bind(executor, slot);
+    camera_.write(slot, bgr.data, bgr.step);
+    camera_.bind(executor, slot);
     if (lighting_ && state.viewFromWorld) {
         std::memcpy(lightBuffers_[slot].mapped(), state.lights.data(), state.lights.size() * sizeof(passes::GpuLight));
         executor.bindBuffer(lightBufferId_, lightBuffers_[slot].handle());

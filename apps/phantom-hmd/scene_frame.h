@@ -1,5 +1,6 @@
-// A scene's frame through the graph: the camera frame uploaded (transfer lane), linearised or
-// undistorted (async compute), drawn as the real world behind; the phantoms into depth; the
+// A scene's frame through the graph: the camera frame uploaded (transfer lane) into an sRGB image
+// that decodes to linear as it is sampled, drawn (undistorted where asked) as the real world behind,
+// or read directly by the output or the virtual lights' composite when nothing else draws on it; the phantoms into depth; the
 // receivers' phantom shadows multiplied into the camera pixels they cover where no phantom is in
 // front; the virtual objects, SH-lit per vertex and depth-tested against the phantoms; the linear frame encoded into the sRGB output and read back.
 // The camera pose of the frame is set before it is submitted: the graph never changes with it.
@@ -9,8 +10,7 @@
 #include "apps/phantom-hmd/scene_assets.h"
 #include "engine/graph/execute.h"
 #include "engine/vk/resources.h"
-#include "passes/camera_linearize.h"
-#include "passes/camera_staging_ring.h"
+#include "passes/camera_upload.h"
 #include "passes/camera_undistort.h"
 #include "passes/fire_groups.h"
 #include "passes/fire_light_placement.h"
@@ -84,6 +84,10 @@ private:
 
     GpuMesh upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel, const std::string& name,
                    const std::optional<scene::ShadowCaster>& caster) const;
+    // Whether receivers or SH-lit objects draw on the camera pixels, so they need a frame of their own.
+    bool environmentDrawsOnCamera() const;
+    graph::ResourceRef addRealWorld(graph::GraphBuilder& graph, graph::ResourceRef camera, graph::ResourceRef target,
+                                    bool intoOutput);
     graph::ResourceRef addEnvironment(graph::GraphBuilder& graph, graph::ResourceRef frame);
     graph::ResourceRef addVirtualLights(graph::GraphBuilder& graph, const SceneFrameState& state, graph::ResourceRef camera,
                                         graph::ResourceRef output);
@@ -98,10 +102,10 @@ private:
     int bands_;
     glm::mat4 projection_;
     std::optional<glm::mat4> viewFromWorld_;
-    passes::CameraStagingRing ring_;
-    passes::CameraLinearizePass linearize_;
+    passes::CameraUpload camera_;
     std::unique_ptr<passes::CameraUndistortPass> undistort_;
-    passes::FullscreenImagePass background_;
+    passes::FullscreenImagePass background_;        // the camera image into the linear frame
+    passes::FullscreenImagePass cameraToOutput_;  // the camera image straight into the output
     passes::FullscreenImagePass encode_;
     passes::PhantomDepthPass phantomDepth_;
     passes::ReceiverShadowPass receiverShadow_;

@@ -139,7 +139,7 @@ TEST(PhantomHmdScene, VirtualContentOnlyWhereTheTruePoseProjectsIt) {
     EXPECT_EQ(stats["tracking"]["tracked"], 5);
     std::vector<std::string> names;
     for (const auto& pass : stats["passes"]) names.push_back(pass["name"]);
-    EXPECT_EQ(names, (std::vector<std::string>{"camera_upload", "camera_linearize", "camera_background", "phantom_depth",
+    EXPECT_EQ(names, (std::vector<std::string>{"camera_upload", "camera_background", "phantom_depth",
                                                "receiver_shadow.0", "sh_vertex_lighting.0", "output_encode", "readback"}));
 }
 
