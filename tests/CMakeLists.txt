@@ -133,3 +133,9 @@ gtest_discover_tests(phantom_lighting_tests DISCOVERY_TIMEOUT 60)
 # byte-identical result, a killed shard rerun. Skipped (exit 77) unless a Slurm controller answers.
 add_test(NAME slurm_sharded_bake COMMAND ${PROJECT_SOURCE_DIR}/.ci/slurm/bake ${CMAKE_BINARY_DIR} 4)
 set_tests_properties(slurm_sharded_bake PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The camera image's format choice (no GPU: the device is described by what it samples).
+add_executable(phantom_camera_tests camera/camera_format_test.cpp)
+target_include_directories(phantom_camera_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_camera_tests PRIVATE phantom_passes GTest::gtest_main)
+gtest_discover_tests(phantom_camera_tests DISCOVERY_TIMEOUT 60)
