@@ -3,6 +3,7 @@
 #include "engine/graph/compile.h"
 #include "engine/graph/structure.h"
 #include "engine/vk/debug.h"
+#include "engine/vk/descriptors.h"
 
 #include <algorithm>
 #include <set>
@@ -129,6 +130,7 @@ struct Executor::Slot {
     VkDevice device = VK_NULL_HANDLE;
     std::array<VkCommandPool, kLaneCount> pools{};
     std::vector<VkCommandBuffer> batchCommands;
+    std::optional<vk::DescriptorArena> descriptors;  // the set path's sets, reset with the command pools
     std::vector<vk::DeviceMemory> heaps;
     std::vector<std::optional<vk::Image>> images;
     std::vector<std::optional<vk::Buffer>> buffers;
@@ -224,6 +226,7 @@ void Executor::createSlot(Slot& slot, uint32_t index) {
                     "batch." + std::string(laneName(batch.lane)) + std::to_string(batch.value) + suffix);
         slot.batchCommands.push_back(cmd);
     }
+    slot.descriptors.emplace(context_, "descriptors" + suffix);
     for (size_t h = 0; h < compiled_.heaps.size(); ++h) {
         const Heap& heap = compiled_.heaps[h];
         uint32_t type = vk::findMemoryType(context_.memoryProperties(), heap.memoryTypeBits, 0,
@@ -259,6 +262,7 @@ uint32_t Executor::beginFrame() {
     Slot& slot = *slots_[currentSlot_];
     retire(slot);
     for (VkCommandPool pool : slot.pools) PHANTOM_VK(vkResetCommandPool(context_.device(), pool, 0));
+    slot.descriptors->reset();
     std::fill(slot.importBound.begin(), slot.importBound.end(), false);
     frameOpen_ = true;
     return currentSlot_;
@@ -442,7 +446,10 @@ void Executor::submitFrame() {
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         PHANTOM_VK(vkBeginCommandBuffer(cmd, &begin));
-        for (uint32_t passIndex : batch.passes) recordPass(slot, cmd, passIndex);
+        {
+            vk::ScopedDescriptorArena attach(context_, cmd, *slot.descriptors);
+            for (uint32_t passIndex : batch.passes) recordPass(slot, cmd, passIndex);
+        }
         PHANTOM_VK(vkEndCommandBuffer(cmd));
 
         std::vector<VkSemaphoreSubmitInfo> waits;

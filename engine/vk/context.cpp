@@ -83,10 +83,15 @@ bool validationRequestedByEnvironment() {
     return value && *value && std::strcmp(value, "0") != 0;
 }
 
+bool pushDescriptorsDisabledByEnvironment() {
+    const char* value = std::getenv("PHANTOM_NO_PUSH_DESCRIPTORS");
+    return value && *value && std::strcmp(value, "0") != 0;
+}
+
 Context::Context(const ContextOptions& options) : validate_(options.validate), echoMessages_(options.echoMessages) {
     createInstance(options);
     choosePhysicalDevice(options.device);
-    createDevice();
+    createDevice(options.pushDescriptors && !pushDescriptorsDisabledByEnvironment());
 }
 
 Context::~Context() {
@@ -109,6 +114,27 @@ void Context::recordMessage(const std::string& message) {
 std::vector<std::string> Context::validationMessages() const {
     std::lock_guard lock(messagesMutex_);
     return messages_;
+}
+
+std::string Context::describeDescriptorBinding() const {
+    if (descriptorBinding_ == DescriptorBinding::Push) return "push descriptors";
+    return hasPushDescriptors_ ? "descriptor sets (push descriptors turned off)"
+                               : "descriptor sets (the device lacks " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME ")";
+}
+
+DescriptorArena* Context::descriptorArena(VkCommandBuffer cmd) const {
+    std::lock_guard lock(arenasMutex_);
+    auto found = arenas_.find(cmd);
+    return found == arenas_.end() ? nullptr : found->second;
+}
+
+void Context::attachDescriptorArena(VkCommandBuffer cmd, DescriptorArena* arena) const {
+    std::lock_guard lock(arenasMutex_);
+    if (arena) {
+        arenas_[cmd] = arena;
+    } else {
+        arenas_.erase(cmd);
+    }
 }
 
 void Context::createInstance(const ContextOptions& options) {
@@ -219,7 +245,7 @@ void Context::choosePhysicalDevice(const std::string& selector) {
     }
 }
 
-void Context::createDevice() {
+void Context::createDevice(bool allowPushDescriptors) {
     VkPhysicalDeviceVulkan11Features has11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
     VkPhysicalDeviceVulkan12Features has12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     VkPhysicalDeviceVulkan13Features has13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
@@ -244,10 +270,10 @@ void Context::createDevice() {
     vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, nullptr);
     std::vector<VkExtensionProperties> extensions(extensionCount);
     vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, extensions.data());
-    const bool pushDescriptors = std::any_of(extensions.begin(), extensions.end(), [](const VkExtensionProperties& e) {
+    hasPushDescriptors_ = std::any_of(extensions.begin(), extensions.end(), [](const VkExtensionProperties& e) {
         return std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
     });
-    need(pushDescriptors, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+    descriptorBinding_ = hasPushDescriptors_ && allowPushDescriptors ? DescriptorBinding::Push : DescriptorBinding::Sets;
     if (!missing.empty()) {
         throw Error(std::string("device '") + properties_.deviceName + "' lacks what phantom needs: " + missing,
                     VK_ERROR_FEATURE_NOT_PRESENT);
@@ -280,13 +306,14 @@ void Context::createDevice() {
         q.pQueuePriorities = priorities;
         queueInfos.push_back(q);
     }
-    const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    std::vector<const char*> deviceExtensions;
+    if (descriptorBinding_ == DescriptorBinding::Push) deviceExtensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &use;
     info.queueCreateInfoCount = static_cast<uint32_t>(queueInfos.size());
     info.pQueueCreateInfos = queueInfos.data();
-    info.enabledExtensionCount = 1;
-    info.ppEnabledExtensionNames = deviceExtensions;
+    info.enabledExtensionCount = static_cast<uint32_t>(deviceExtensions.size());
+    info.ppEnabledExtensionNames = deviceExtensions.data();
     PHANTOM_VK(vkCreateDevice(physical_, &info, nullptr, &device_));
 
     queues_.resize(families_.size());
@@ -297,8 +324,10 @@ void Context::createDevice() {
             queues_[q.queueFamilyIndex].push_back(queue);
         }
     }
-    cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
-        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    if (descriptorBinding_ == DescriptorBinding::Push) {
+        cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+            vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    }
     if (debugUtils_) {
         setObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
             vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace phantom::vk {
@@ -19,10 +20,20 @@ struct ContextOptions {
     std::string device;  // name substring or index; empty: discrete, else integrated, else any
     std::string applicationName = "phantom";
     bool echoMessages = true;  // print each validation message to stderr as it arrives
+    // false: bind through descriptor sets even where the device has VK_KHR_push_descriptor, so the
+    // set path is tested on every device. PHANTOM_NO_PUSH_DESCRIPTORS=1 does the same.
+    bool pushDescriptors = true;
 };
 
 // True when PHANTOM_VALIDATE is set to something other than 0 or empty.
 bool validationRequestedByEnvironment();
+// True when PHANTOM_NO_PUSH_DESCRIPTORS is set to something other than 0 or empty.
+bool pushDescriptorsDisabledByEnvironment();
+
+// How descriptors are bound on a context (engine/vk/descriptors.h acts on it).
+enum class DescriptorBinding { Push, Sets };
+
+class DescriptorArena;
 
 struct QueueFamily {
     VkQueueFlags flags = 0;
@@ -54,6 +65,15 @@ public:
     const std::vector<QueueFamily>& queueFamilies() const { return families_; }
     std::string deviceName() const { return properties_.deviceName; }
     bool validating() const { return validate_; }
+    DescriptorBinding descriptorBinding() const { return descriptorBinding_; }
+    bool hasPushDescriptorExtension() const { return hasPushDescriptors_; }
+    // "push descriptors", or "descriptor sets" and why.
+    std::string describeDescriptorBinding() const;
+
+    // The arena descriptor sets recorded into `cmd` come from; nullptr when none is attached.
+    // Attached and detached by ScopedDescriptorArena (descriptors.h), from any thread.
+    DescriptorArena* descriptorArena(VkCommandBuffer cmd) const;
+    void attachDescriptorArena(VkCommandBuffer cmd, DescriptorArena* arena) const;
 
     // A queue created for (family, index); index wraps to the queues the family has.
     VkQueue queue(uint32_t family, uint32_t index) const;
@@ -73,9 +93,11 @@ public:
 private:
     void createInstance(const ContextOptions& options);
     void choosePhysicalDevice(const std::string& selector);
-    void createDevice();
+    void createDevice(bool allowPushDescriptors);
 
     bool validate_ = false;
+    bool hasPushDescriptors_ = false;
+    DescriptorBinding descriptorBinding_ = DescriptorBinding::Sets;
     bool echoMessages_ = true;
     bool debugUtils_ = false;
     VkInstance instance_ = VK_NULL_HANDLE;
@@ -89,6 +111,8 @@ private:
     std::atomic<size_t> messageCount_{0};
     mutable std::mutex messagesMutex_;
     std::vector<std::string> messages_;
+    mutable std::mutex arenasMutex_;
+    mutable std::unordered_map<VkCommandBuffer, DescriptorArena*> arenas_;
 };
 
 }  // namespace phantom::vk

@@ -1,5 +1,7 @@
 #include "engine/vk/one_shot.h"
 
+#include "engine/vk/descriptors.h"
+
 #include <cstring>
 
 namespace phantom::vk {
@@ -13,6 +15,8 @@ void submitOnce(const Context& context, const std::function<void(VkCommandBuffer
     poolInfo.queueFamilyIndex = family;
     VkCommandPool pool = VK_NULL_HANDLE;
     PHANTOM_VK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+    // Destroyed after the wait below (or the pool's destruction on failure), so it outlives its sets' use.
+    DescriptorArena descriptors(context, "one_shot.descriptors");
     try {
         VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         allocate.commandPool = pool;
@@ -22,7 +26,10 @@ void submitOnce(const Context& context, const std::function<void(VkCommandBuffer
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         PHANTOM_VK(vkBeginCommandBuffer(cmd, &begin));
-        record(cmd);
+        {
+            ScopedDescriptorArena attach(context, cmd, descriptors);
+            record(cmd);
+        }
         PHANTOM_VK(vkEndCommandBuffer(cmd));
         VkCommandBufferSubmitInfo command{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
         command.commandBuffer = cmd;

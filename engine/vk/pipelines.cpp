@@ -1,6 +1,7 @@
 #include "engine/vk/pipelines.h"
 
 #include "engine/vk/debug.h"
+#include "engine/vk/descriptors.h"
 #include "shaders/embedded.h"
 
 #include <utility>
@@ -52,7 +53,7 @@ PipelineLayout::PipelineLayout(const Context& context, const std::vector<Binding
         layoutBindings.push_back({i, bindings[i].type, 1, bindings[i].stages, nullptr});
     }
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    setInfo.flags = descriptorSetLayoutFlags(context);
     setInfo.bindingCount = static_cast<uint32_t>(layoutBindings.size());
     setInfo.pBindings = layoutBindings.data();
     PHANTOM_VK(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout_));
@@ -236,8 +237,7 @@ void DescriptorPush::push(const Context& context, VkCommandBuffer cmd, VkPipelin
         }
         writes.push_back(write);
     }
-    context.cmdPushDescriptorSet(cmd, bindPoint, layout.handle(), 0, static_cast<uint32_t>(writes.size()),
-                                 writes.data());
+    bindDescriptors(context, cmd, bindPoint, layout.handle(), layout.setLayout(), writes);
 }
 
 }  // namespace phantom::vk

@@ -1,10 +1,11 @@
 // Pipelines from embedded SPIR-V, for dynamic rendering (no VkRenderPass objects).
 //
-// Descriptors: every pipeline layout has one set, declared VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_
-// DESCRIPTOR_BIT_KHR, and passes push their bindings while recording. The frame graph resolves
-// resources per frame and per frame slot (transients alias, imports change), so descriptors are
-// only known at record time; pushing them needs no pools, no per-frame set lifetimes, and no
-// update-after-bind. Large static tables (bindless textures) would get a classic set later.
+// Descriptors: every pipeline layout has one set, and passes bind it while recording, through
+// DescriptorPush. The frame graph resolves resources per frame and per frame slot (transients alias,
+// imports change), so descriptors are only known at record time. Whether they are pushed
+// (VK_KHR_push_descriptor) or written into a set from the frame slot's pool is decided in
+// engine/vk/descriptors.h; passes see the same builder either way. Large static tables (bindless
+// textures) would get a classic set of their own later.
 #pragma once
 
 #include "engine/vk/context.h"
@@ -86,7 +87,7 @@ private:
     VkPipeline pipeline_ = VK_NULL_HANDLE;
 };
 
-// Push-descriptor writes, collected while recording and pushed in one call.
+// Descriptor writes, collected while recording and bound in one call (pushed, or as one set).
 class DescriptorPush {
 public:
     DescriptorPush& image(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
