@@ -30,3 +30,6 @@ target_link_libraries(phantom_lighting_bench PRIVATE phantom_passes phantom_scen
 add_executable(phantom_table_plot table_plot.cpp svg_plot.cpp)
 target_include_directories(phantom_table_plot PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_table_plot PRIVATE CLI11::CLI11)
+
+add_executable(phantom_descriptor_bind_bench descriptor_bind_bench.cpp)
+target_link_libraries(phantom_descriptor_bind_bench PRIVATE phantom_graph_exec benchmark::benchmark)

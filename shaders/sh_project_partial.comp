@@ -4,6 +4,7 @@
 // (OpenEXR's mapping, exact solid-angle weights as engine/sh/probe.cpp) onto SH and writes its
 // partial sums; sh_project_reduce.comp adds the partials.
 #include "constants.glsl"
+#include "precise_trig.glsl"
 #include "sh_basis.glsl"
 
 layout(local_size_x = 64) in;
@@ -36,9 +37,11 @@ void main() {
         const float top = min(0.5 * kPi, latitude + 0.5 * rowHeight);
         const float bottom = max(-0.5 * kPi, latitude - 0.5 * rowHeight);
         const float width = (x == 0 || x == push.width - 1) ? 0.5 * columnWidth : columnWidth;
-        const float solidAngle = width * (sin(top) - sin(bottom));
+        // sin(top) - sin(bottom) as a product: a difference of two close sines would lose digits.
+        const float solidAngle = width * 2.0 * preciseSinCos(0.5 * (top + bottom)).y * preciseSinCos(0.5 * (top - bottom)).x;
         const float longitude = kPi - columnWidth * float(x);
-        const vec3 d = vec3(sin(longitude) * cos(latitude), sin(latitude), cos(longitude) * cos(latitude));
+        const vec2 lon = preciseSinCos(longitude), lat = preciseSinCos(latitude);
+        const vec3 d = vec3(lon.x * lat.y, lat.x, lon.y * lat.y);
         const vec3 radiance = texelFetch(probe, ivec2(x, row), 0).rgb * solidAngle;
         shBasis(push.bands, d, y);
         for (uint c = 0; c < coefficients; ++c) sums[c] += radiance * y[c];

@@ -17,6 +17,21 @@ add_test(NAME graph_tests_need_no_vulkan_library
 # GPU: the conformance suite on lavapipe, every case under validation with synchronization validation.
 add_test(NAME conformance_lavapipe COMMAND phantom-conformance --device llvmpipe
   --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance-lavapipe.xml)
+# The same on lavapipe with push descriptors turned off, so the descriptor-set path runs on it too.
+add_test(NAME conformance_lavapipe_descriptor_sets COMMAND phantom-conformance --device llvmpipe --no-push-descriptors
+  --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance-lavapipe-descriptor-sets.xml)
+# And on SwiftShader (Debian's chromium-common), a Vulkan 1.3 driver without VK_KHR_push_descriptor.
+add_test(NAME conformance_swiftshader COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_icd.sh
+  $<TARGET_FILE:phantom-conformance> --device SwiftShader
+  --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance-swiftshader.xml)
+set_tests_properties(conformance_swiftshader PROPERTIES SKIP_RETURN_CODE 77
+  ENVIRONMENT "VK_ICD_FILENAMES=/usr/lib/chromium/vk_swiftshader_icd.json")
+
+# Push descriptors and descriptor sets (engine/vk/descriptors.h) on lavapipe, under validation.
+add_executable(phantom_vk_tests vk/descriptor_binding_test.cpp)
+target_link_libraries(phantom_vk_tests PRIVATE phantom_vk GTest::gtest_main)
+target_include_directories(phantom_vk_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(phantom_vk_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(phantom_hmd_cli_tests apps/hmd_cli_test.cpp)
 target_link_libraries(phantom_hmd_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -25,7 +25,8 @@ vk::ContextOptions contextOptions(const DeviceOptions& options, const std::strin
 }
 
 void reportDevice(const vk::Context& context) {
-    std::printf("device: %s%s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "");
+    std::printf("device: %s%s, %s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "",
+                context.describeDescriptorBinding().c_str());
 }
 
 int validationVerdict(const vk::Context& context, const std::string& program) {

@@ -13,6 +13,11 @@ namespace phantom::conformance {
 
 using namespace phantom::graph;
 
+double spinTriangleUncertainPixels(const vk::Context& context, double radius, uint32_t width, uint32_t height) {
+    const double trigError = radius * std::ldexp(1.0, -11) * 0.5 * std::hypot(double(width), double(height));
+    return rasterSnapPixels(context.properties().limits.subPixelPrecisionBits) + trigError;
+}
+
 CaseResult runAsyncComputeFeedsVertexStage(vk::Context& context) {
     const uint32_t width = 200, height = 200;
     const passes::SpinTriangle spin{0.07f, -0.04f, 0.66f, 0.05f};
@@ -43,7 +48,8 @@ CaseResult runAsyncComputeFeedsVertexStage(vk::Context& context) {
         expected[i] = {spin.centerX + spin.radius * std::cos(angle), spin.centerY + spin.radius * std::sin(angle)};
     }
     CaseResult result = checkCoverage(static_cast<const uint8_t*>(readback.mapped()),
-                                      referenceCoverage(expected, width, height), width, height);
+                                      referenceCoverage(expected, width, height, spinTriangleUncertainPixels(context, spin.radius, width, height)),
+                                      width, height);
     if (!scheduled) {
         result.passed = false;
         result.detail += "; schedule wrong: the compute pass is not on the async lane with a semaphore wait";

@@ -45,7 +45,8 @@ CaseResult runFramesInFlight(vk::Context& context) {
         const double a = static_cast<float>(angle) + i * 2.0943951023931953;
         triangle[i] = {spin.centerX + spin.radius * std::cos(a), spin.centerY + spin.radius * std::sin(a)};
     }
-    const CoverageReference coverage = referenceCoverage(triangle, width, height);
+    const CoverageReference coverage =
+        referenceCoverage(triangle, width, height, spinTriangleUncertainPixels(context, spin.radius, width, height));
     std::vector<uint8_t> camera(size_t{width} * height * 4);
     apps::generateCameraFrame(frames - 1, width, height, camera.data());
     const int triangleColor[3] = {encodeSrgb(1.0), encodeSrgb(0.45), encodeSrgb(0.1)};

@@ -64,7 +64,8 @@ CaseResult runTriangleCoverage(vk::Context& context) {
         executor.bindBuffer(vertexRef.id, vertices.handle());
         executor.bindBuffer(readbackRef.id, readback.handle());
     });
-    return checkCoverage(static_cast<const uint8_t*>(readback.mapped()), referenceCoverage(triangle, width, height),
+    return checkCoverage(static_cast<const uint8_t*>(readback.mapped()), referenceCoverage(triangle, width, height,
+                                           rasterSnapPixels(context.properties().limits.subPixelPrecisionBits)),
                          width, height);
 }
 

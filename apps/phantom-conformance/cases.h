@@ -8,6 +8,9 @@ namespace phantom::conformance {
 
 // Compares a read-back RGBA8 image (lit: red above half) with the reference coverage.
 CaseResult checkCoverage(const uint8_t* rgba, const CoverageReference& reference, uint32_t width, uint32_t height);
+// The uncertain band for spin_triangle.comp's vertices at `radius` (NDC): the device's sub-pixel
+// snapping plus the error Vulkan allows its sin and cos (2^-11 absolute).
+double spinTriangleUncertainPixels(const vk::Context& context, double radius, uint32_t width, uint32_t height);
 
 CaseResult runTriangleCoverage(vk::Context& context);
 CaseResult runAsyncComputeFeedsVertexStage(vk::Context& context);

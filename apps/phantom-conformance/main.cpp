@@ -21,9 +21,10 @@ struct Outcome {
     size_t messages = 0;
     double seconds = 0;
     std::string failure;
+    std::string device;  // the device's name and how it binds descriptors
 };
 
-Outcome runCase(const conformance::ConformanceCase& c, const std::string& device) {
+Outcome runCase(const conformance::ConformanceCase& c, const std::string& device, bool pushDescriptors) {
     Outcome outcome;
     outcome.name = c.name;
     const auto start = std::chrono::steady_clock::now();
@@ -33,7 +34,9 @@ Outcome runCase(const conformance::ConformanceCase& c, const std::string& device
         options.device = device;
         options.applicationName = "phantom-conformance";
         options.echoMessages = !c.expectsValidationMessages;
+        options.pushDescriptors = pushDescriptors;
         vk::Context context(options);
+        outcome.device = context.deviceName() + ", " + context.describeDescriptorBinding();
         outcome.result = c.run(context);
         outcome.messages = context.validationMessageCount();
         outcome.passed = outcome.result.passed && (c.expectsValidationMessages || outcome.messages == 0);
@@ -86,8 +89,10 @@ int main(int argc, char** argv) {
     CLI::App app{"phantom-conformance: the GPU conformance suite, on any Vulkan device, under validation.",
                  "phantom-conformance"};
     std::string device, junitPath, filter;
-    bool list = false;
+    bool list = false, noPushDescriptors = false;
     app.add_option("--device", device, "Vulkan device: index or part of its name");
+    app.add_flag("--no-push-descriptors", noPushDescriptors,
+                 "bind descriptor sets even where the device has push descriptors (also PHANTOM_NO_PUSH_DESCRIPTORS=1)");
     app.add_option("--junit", junitPath, "also write the results as JUnit XML");
     app.add_option("--case", filter, "run only the cases whose name matches this regular expression");
     app.add_flag("--list", list, "list the cases and exit");
@@ -109,7 +114,8 @@ int main(int argc, char** argv) {
         std::vector<Outcome> outcomes;
         for (const auto& c : cases) {
             if (!std::regex_search(c.name, pattern)) continue;
-            Outcome o = runCase(c, device);
+            Outcome o = runCase(c, device, !noPushDescriptors);
+            if (outcomes.empty() && !o.device.empty()) std::printf("device: %s\n", o.device.c_str());
             std::printf("%-40s %s  error %-10g tolerance %-8g %.2fs  %s%s%s\n", o.name.c_str(),
                         o.passed ? "PASS" : "FAIL", o.result.error, o.result.tolerance, o.seconds,
                         o.result.detail.c_str(), o.failure.empty() ? "" : "; ", o.failure.c_str());

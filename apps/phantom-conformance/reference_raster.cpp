@@ -4,7 +4,10 @@
 
 namespace phantom::conformance {
 
-CoverageReference referenceCoverage(const std::array<Vec2, 3>& ndc, uint32_t width, uint32_t height) {
+double rasterSnapPixels(uint32_t subPixelPrecisionBits) { return 1.0 / static_cast<double>(1u << subPixelPrecisionBits); }
+
+CoverageReference referenceCoverage(const std::array<Vec2, 3>& ndc, uint32_t width, uint32_t height,
+                                    double uncertainPixels) {
     std::array<Vec2, 3> p;
     for (int i = 0; i < 3; ++i) p[i] = {(ndc[i].x + 1.0) * 0.5 * width, (ndc[i].y + 1.0) * 0.5 * height};
     CoverageReference ref;
@@ -12,9 +15,6 @@ CoverageReference referenceCoverage(const std::array<Vec2, 3>& ndc, uint32_t wid
     ref.uncertain.assign(size_t{width} * height, 0);
     const double doubleArea = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
     ref.areaPixels = std::abs(doubleArea) * 0.5;
-    // Rasterisers snap vertices to a sub-pixel grid (at least 8 bits in Vulkan implementations, so
-    // vertices move by at most 1/512 px); centres closer to an edge than that may go either way.
-    const double snap = 1.0 / 256.0;
     for (int i = 0; i < 3; ++i) {
         const Vec2 a = p[i], b = p[(i + 1) % 3];
         ref.perimeterPixels += std::hypot(b.x - a.x, b.y - a.y);
@@ -28,7 +28,7 @@ CoverageReference referenceCoverage(const std::array<Vec2, 3>& ndc, uint32_t wid
                 const double edge = ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) * (doubleArea > 0 ? 1 : -1);
                 const double distance = edge / std::hypot(b.x - a.x, b.y - a.y);
                 if (distance < 0) inside = false;
-                if (std::abs(distance) < snap) near = true;
+                if (std::abs(distance) < uncertainPixels) near = true;
             }
             ref.covered[size_t{y} * width + x] = inside ? 1 : 0;
             ref.uncertain[size_t{y} * width + x] = near ? 1 : 0;

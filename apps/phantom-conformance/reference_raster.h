@@ -20,6 +20,13 @@ struct CoverageReference {
 };
 
 // `ndc` in Vulkan normalised device coordinates; the viewport covers the whole width x height.
-CoverageReference referenceCoverage(const std::array<Vec2, 3>& ndc, uint32_t width, uint32_t height);
+// Centres closer to an edge than `uncertainPixels` count as uncertain (see rasterSnapPixels).
+CoverageReference referenceCoverage(const std::array<Vec2, 3>& ndc, uint32_t width, uint32_t height,
+                                    double uncertainPixels);
+
+// How far the rasteriser's snapping of vertices to its sub-pixel grid (subPixelPrecisionBits, at
+// least 4 in Vulkan: lavapipe has 8, SwiftShader 4) can move an edge: half a grid step for each of
+// its two vertices.
+double rasterSnapPixels(uint32_t subPixelPrecisionBits);
 
 }  // namespace phantom::conformance
