@@ -70,6 +70,8 @@ VkDescriptorSet DescriptorArena::allocate(VkDescriptorSetLayout layout) {
     info.pSetLayouts = &layout;
     VkDescriptorSet set = VK_NULL_HANDLE;
     while (true) {
+        // Counted here: some drivers (lavapipe) allocate past maxSets rather than fail.
+        if (current_ < pools_.size() && setsInCurrent_ == kSetsPerPool) nextPool();
         const bool fresh = current_ == pools_.size();
         if (fresh) addPool();
         info.descriptorPool = pools_[current_];
@@ -78,8 +80,9 @@ VkDescriptorSet DescriptorArena::allocate(VkDescriptorSetLayout layout) {
         const bool full = result == VK_ERROR_OUT_OF_POOL_MEMORY || result == VK_ERROR_FRAGMENTED_POOL;
         // A new pool that cannot hold the set never will: the layout needs more than a pool has.
         if (!full || fresh) check(result, ("vkAllocateDescriptorSets from " + name_).c_str());
-        ++current_;
+        nextPool();
     }
+    ++setsInCurrent_;
     ++setsSinceReset_;
     return set;
 }
@@ -87,7 +90,13 @@ VkDescriptorSet DescriptorArena::allocate(VkDescriptorSetLayout layout) {
 void DescriptorArena::reset() {
     for (VkDescriptorPool pool : pools_) PHANTOM_VK(vkResetDescriptorPool(context_.device(), pool, 0));
     current_ = 0;
+    setsInCurrent_ = 0;
     setsSinceReset_ = 0;
+}
+
+void DescriptorArena::nextPool() {
+    ++current_;
+    setsInCurrent_ = 0;
 }
 
 ScopedDescriptorArena::ScopedDescriptorArena(const Context& context, VkCommandBuffer cmd, DescriptorArena& arena)

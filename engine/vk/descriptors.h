@@ -43,11 +43,13 @@ public:
 
 private:
     void addPool();
+    void nextPool();
 
     const Context& context_;
     std::string name_;
     std::vector<VkDescriptorPool> pools_;
     size_t current_ = 0;
+    uint32_t setsInCurrent_ = 0;
     size_t setsSinceReset_ = 0;
 };
 
