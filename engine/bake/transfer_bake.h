@@ -7,7 +7,9 @@
 // the first hit and T interpolated there.
 //
 // Each vertex draws its directions from its own generator, seeded by (seed, vertex index), so a
-// bake is bit-identical whatever the thread count or shard split.
+// bake is bit-identical whatever the thread count or shard split. Shadow rays are traced as Embree
+// packets of one tile of the sample grid each, then summed in sample order, so the packet width
+// does not change the result either.
 #pragma once
 
 #include "engine/bake/ray_scene.h"
