@@ -35,7 +35,8 @@ uint64_t vertexSeed(uint64_t seed, size_t vertex, uint32_t pass) {
 }
 
 // Samples are traced in tiles of kTile x kTile cells of the (cos theta, phi) sample grid: rays of
-// one tile point within a few degrees of each other, so a packet of them traverses the same nodes.
+// one tile lie in a narrow cone (about 45 degrees at 1024 samples), so a packet of them traverses
+// mostly the same nodes.
 constexpr uint32_t kTile = 4;
 
 // Directions on the hemisphere around `normal`, uniform in solid angle, each standing for 2 pi / N,
