@@ -1,8 +1,9 @@
 // A scene's frame through the graph: the camera frame uploaded (transfer lane) into an sRGB image
-// that decodes to linear as it is sampled, drawn (undistorted where asked) as the real world behind,
-// or read directly by the output or the virtual lights' composite when nothing else draws on it; the phantoms into depth; the
-// receivers' phantom shadows multiplied into the camera pixels they cover where no phantom is in
-// front; the virtual objects, SH-lit per vertex and depth-tested against the phantoms; the linear frame encoded into the sRGB output and read back.
+// that decodes to linear as it is sampled, drawn (undistorted where asked) as the real world
+// behind, or sampled directly by the output or the virtual lights' composite when nothing else
+// draws on it; the phantoms into depth; the receivers' phantom shadows multiplied into the camera
+// pixels they cover where no phantom is in front; the virtual objects, SH-lit per vertex and
+// depth-tested against the phantoms; the linear frame encoded into the sRGB output and read back.
 // The camera pose of the frame is set before it is submitted: the graph never changes with it.
 #pragma once
 

@@ -44,8 +44,7 @@ TEST(PhantomHmd, HundredValidatedFramesWriteStatsImageAndGraph) {
         EXPECT_TRUE(pass["queue"].is_string());
         EXPECT_GT(pass["gpu_ms_median"].get<double>(), 0.0) << pass.dump();
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"camera_upload", "spin_triangle", "composite",
-                                               "readback"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"camera_upload", "spin_triangle", "composite", "readback"}));
 
     EXPECT_GT(fs::file_size(dir / "phantom-out" / "frame.png"), 1000u);
     std::ifstream dot(dir / "g.dot");
