@@ -1,5 +1,5 @@
-// Frame-graph overhead (Google Benchmark): compile time and CPU record+submit time per frame for
-// graphs of 10, 100 and 1000 passes, and the GPU time of the demo passthrough frame on the local
+// Frame-graph overhead (Google Benchmark): compile time for graphs of 10 to 10000 passes (with the
+// transient heap bytes the memory plan needs), CPU record+submit time per frame for 10 to 1000 passes, and the GPU time of the demo passthrough frame on the local
 // Vulkan device (lavapipe here). Figures only: nothing here fails on time.
 #include "apps/phantom-hmd/demo_frame.h"
 #include "engine/graph/builder.h"
@@ -55,18 +55,60 @@ GraphDecl chainGraph(uint32_t count, bool recordCopies) {
     return graph.take();
 }
 
-void BM_Compile(benchmark::State& state) {
-    const GraphDecl graph = chainGraph(static_cast<uint32_t>(state.range(0)), false);
+// A wider graph with longer lifetimes: pass i draws image i (three sizes, in turn) while sampling
+// the images of passes i-1, i-3 and i-8, so up to nine transients of mixed sizes are live at once
+// and the memory plan has real choices; the last pass draws into an imported output.
+GraphDecl layeredGraph(uint32_t count) {
+    GraphBuilder graph;
+    ImportDesc outputImport;
+    outputImport.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    const ImageDesc outputDesc{VK_FORMAT_R8G8B8A8_UNORM, 256, 256, 1, false};
+    ResourceRef output = graph.importImage("output", outputDesc, outputImport);
+    std::vector<ResourceRef> drawn;
+    for (uint32_t i = 0; i < count; ++i) {
+        const bool last = i + 1 == count;
+        graph.addPass("pass" + std::to_string(i), QueueClass::Graphics, false, [&](PassBuilder& pass) {
+            for (uint32_t distance : {1u, 3u, 8u}) {
+                if (i >= distance) pass.read(drawn[i - distance], Access::SampledFragment);
+            }
+            const uint32_t side = 64u << (i % 3);
+            ResourceRef target =
+                last ? output : pass.createImage("image" + std::to_string(i), {VK_FORMAT_R8G8B8A8_UNORM, side, side, 1, false});
+            ResourceRef written = pass.write(target, Access::ColorAttachment, LoadOp::DontCare);
+            if (last) output = written;
+            drawn.push_back(written);
+        });
+    }
+    graph.markOutput(output);
+    return graph.take();
+}
+
+void compileBench(benchmark::State& state, const GraphDecl& graph) {
     const DeviceDesc device = graph::testing::fakeDiscrete();
+    VkDeviceSize heapBytes = 0, unaliasedBytes = 0;
     for (auto _ : state) {
         CompiledGraph compiled = compile(graph, device);
         benchmark::DoNotOptimize(compiled.passes.data());
+        heapBytes = 0;
+        for (const Heap& heap : compiled.heaps) heapBytes += heap.size;
+        unaliasedBytes = compiled.unaliasedBytes;
     }
-    // Seconds per pass, so the three sizes compare directly (the ratio shows how compile scales).
+    state.counters["heap_bytes"] = static_cast<double>(heapBytes);
+    state.counters["unaliased_bytes"] = static_cast<double>(unaliasedBytes);
+    // Seconds per pass, so the sizes compare directly (the ratio shows how compile scales).
     state.counters["time_per_pass"] = benchmark::Counter(
         static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+void BM_Compile(benchmark::State& state) {
+    compileBench(state, chainGraph(static_cast<uint32_t>(state.range(0)), false));
+}
+BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_CompileLayered(benchmark::State& state) {
+    compileBench(state, layeredGraph(static_cast<uint32_t>(state.range(0))));
+}
+BENCHMARK(BM_CompileLayered)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 std::unique_ptr<vk::Context>& sharedContext() {
     static std::unique_ptr<vk::Context> context = std::make_unique<vk::Context>(vk::ContextOptions{});

@@ -6,6 +6,7 @@ add_library(phantom_graph STATIC
   graph/compile.cpp
   graph/dump.cpp
   graph/memory_plan.cpp
+  graph/pass_context.cpp
   graph/structure.cpp)
 target_include_directories(phantom_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_graph PUBLIC Vulkan::Headers)

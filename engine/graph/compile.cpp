@@ -3,9 +3,13 @@
 #include "engine/graph/memory_plan.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <queue>
-#include <set>
+#include <memory_resource>
+#include <optional>
+#include <span>
+#include <string_view>
 
 namespace phantom::graph {
 
@@ -96,12 +100,35 @@ struct Visible {
     uint32_t onlyInBatch = 0;  // 0: valid for every later pass of the lane
 };
 
+// The lists live in the compiler's arena: most hold one or two records, and allocating each from
+// the heap cost more than the hazard walk itself.
 struct HazardState {
+    explicit HazardState(std::pmr::memory_resource* arena) : writes(arena), reads(arena) {}
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    std::vector<AccessRecord> writes;
-    std::vector<AccessRecord> reads;
+    std::pmr::vector<AccessRecord> writes;
+    std::pmr::vector<AccessRecord> reads;
     std::array<Visible, kLaneCount> visible{};
 };
+
+// The first name (in declaration order) that repeats one declared before it, if any. An open-
+// addressing table of indices: one allocation for the whole check instead of one per name.
+template <typename Decl>
+std::optional<std::string> firstRepeatedName(const std::vector<Decl>& decls) {
+    size_t slots = 16;
+    while (slots < 2 * decls.size()) slots *= 2;
+    std::vector<uint32_t> table(slots, ~0u);
+    const std::hash<std::string_view> hash;
+    for (uint32_t i = 0; i < decls.size(); ++i) {
+        for (size_t slot = hash(decls[i].name) & (slots - 1);; slot = (slot + 1) & (slots - 1)) {
+            if (table[slot] == ~0u) {
+                table[slot] = i;
+                break;
+            }
+            if (decls[table[slot]].name == decls[i].name) return decls[i].name;
+        }
+    }
+    return std::nullopt;
+}
 
 std::array<LaneQueue, kLaneCount> assignLanes(const DeviceDesc& device) {
     if (device.families.empty()) throw CompileError("device '" + device.name + "' has no queue families");
@@ -134,6 +161,13 @@ std::array<LaneQueue, kLaneCount> assignLanes(const DeviceDesc& device) {
     }
     return lanes;
 }
+
+// The ordering edges in one flat table: pass p's successors, ascending, at [begin[p], begin[p + 1]).
+struct Successors {
+    std::vector<uint32_t> begin;
+    std::vector<uint32_t> to;
+    std::span<const uint32_t> of(uint32_t p) const { return {to.data() + begin[p], begin[p + 1] - begin[p]}; }
+};
 
 class Compiler {
 public:
@@ -170,9 +204,8 @@ private:
             fail("the graph has " + std::to_string(graph_.viewCount) + " views but device '" +
                  device_.name + "' supports " + std::to_string(device_.maxMultiviewViewCount));
         }
-        std::set<std::string> names;
+        if (auto twice = firstRepeatedName(graph_.resources)) fail("two resources are named '" + *twice + "'");
         for (const ResourceDecl& decl : graph_.resources) {
-            if (!names.insert(decl.name).second) fail("two resources are named '" + decl.name + "'");
             if (decl.kind == ResourceKind::Image) {
                 const ImageDesc& image = decl.image;
                 if (image.width == 0 || image.height == 0 || image.mipLevels == 0) {
@@ -190,9 +223,8 @@ private:
                 fail("'" + decl.name + "' is marked as output but is transient: outputs are imported");
             }
         }
-        std::set<std::string> passNames;
+        if (auto twice = firstRepeatedName(graph_.passes)) fail("two passes are named '" + *twice + "'");
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
-            if (!passNames.insert(pass(p).name).second) fail("two passes are named '" + pass(p).name + "'");
             for (const ResourceUse& use : pass(p).uses) {
                 if (use.resource >= graph_.resources.size()) {
                     fail("pass '" + pass(p).name + "' uses resource #" + std::to_string(use.resource) +
@@ -206,12 +238,12 @@ private:
     void checkUse(uint32_t p, const ResourceUse& use) const {
         const AccessInfo& info = accessInfo(use.access);
         const ResourceDecl& decl = resource(use.resource);
-        const std::string at = where(p, use.resource);
+        auto at = [&] { return where(p, use.resource); };
         const bool image = decl.kind == ResourceKind::Image;
-        if (image && !info.imageAllowed) fail(at + ": " + std::string(accessName(use.access)) + " is not an image access");
-        if (!image && !info.bufferAllowed) fail(at + ": " + std::string(accessName(use.access)) + " is not a buffer access");
+        if (image && !info.imageAllowed) fail(at() + ": " + std::string(accessName(use.access)) + " is not an image access");
+        if (!image && !info.bufferAllowed) fail(at() + ": " + std::string(accessName(use.access)) + " is not a buffer access");
         if ((info.queueCaps & queueClassCaps(pass(p).queue)) != info.queueCaps) {
-            fail(at + ": a " + std::string(queueClassName(pass(p).queue)) + " pass cannot perform " +
+            fail(at() + ": a " + std::string(queueClassName(pass(p).queue)) + " pass cannot perform " +
                  std::string(accessName(use.access)));
         }
         if (image) {
@@ -219,33 +251,37 @@ private:
             auto found = device_.optimalFormatFeatures.find(decl.image.format);
             VkFormatFeatureFlags2 have = found == device_.optimalFormatFeatures.end() ? 0 : found->second;
             if ((have & need) != need) {
-                fail(at + ": device '" + device_.name + "' cannot use format " +
+                fail(at() + ": device '" + device_.name + "' cannot use format " +
                      std::to_string(decl.image.format) + " for " + std::string(accessName(use.access)));
             }
             if (decl.import && (decl.import->imageUsage & info.imageUsage) != info.imageUsage) {
-                fail(at + ": the imported image was not created with the usage " +
+                fail(at() + ": the imported image was not created with the usage " +
                      std::string(accessName(use.access)) + " needs");
             }
         } else if (decl.import && (decl.import->bufferUsage & info.bufferUsage) != info.bufferUsage) {
-            fail(at + ": the imported buffer was not created with the usage " +
+            fail(at() + ": the imported buffer was not created with the usage " +
                  std::string(accessName(use.access)) + " needs");
         }
         const bool attachment = use.access == Access::ColorAttachment || use.access == Access::DepthReadStencilWrite ||
                                 use.access == Access::DepthStencilAttachment;
         if (use.load != LoadOp::Load && !attachment) {
-            fail(at + ": only colour and depth-stencil attachments may clear or discard");
+            fail(at() + ": only colour and depth-stencil attachments may clear or discard");
         }
     }
 
     void mergeUses() {
-        merged_.resize(graph_.passes.size());
+        size_t useCount = 0;
+        for (const PassDecl& decl : graph_.passes) useCount += decl.uses.size();
+        mergedStore_.reserve(useCount);
+        mergedBegin_.assign(1, 0);
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
+            const auto first = static_cast<std::ptrdiff_t>(mergedBegin_.back());
             for (const ResourceUse& use : pass(p).uses) {
                 const AccessInfo& info = accessInfo(use.access);
                 const bool image = resource(use.resource).kind == ResourceKind::Image;
-                auto existing = std::find_if(merged_[p].begin(), merged_[p].end(),
+                auto existing = std::find_if(mergedStore_.begin() + first, mergedStore_.end(),
                                              [&](const MergedUse& m) { return m.resource == use.resource; });
-                if (existing == merged_[p].end()) {
+                if (existing == mergedStore_.end()) {
                     MergedUse m;
                     m.resource = use.resource;
                     m.version = use.version;
@@ -255,7 +291,7 @@ private:
                     m.writes = info.writes;
                     // A clear of the stencil alone keeps the depth, so only whole attachments discard.
                     m.discardsPrevious = use.load != LoadOp::Load && use.access != Access::DepthReadStencilWrite;
-                    merged_[p].push_back(m);
+                    mergedStore_.push_back(m);
                     continue;
                 }
                 if (existing->version != use.version) {
@@ -272,34 +308,45 @@ private:
                 existing->writes = existing->writes || info.writes;
                 existing->discardsPrevious = false;  // another use of the same pass reads it
             }
+            mergedBegin_.push_back(static_cast<uint32_t>(mergedStore_.size()));
         }
     }
 
     // Producers and readers of each (resource, version).
     void linkVersions() {
+        // One flat table: resource r's versions 0..versions_[r] - 1 start at producerBegin_[r].
+        versions_.assign(graph_.resources.size(), 0);
+        for (const MergedUse& use : mergedStore_) {
+            versions_[use.resource] = std::max(versions_[use.resource], use.version + (use.writes ? 2 : 1));
+        }
+        producerBegin_.resize(graph_.resources.size());
+        size_t total = 0;
+        for (uint32_t r = 0; r < graph_.resources.size(); ++r) {
+            producerBegin_[r] = static_cast<uint32_t>(total);
+            total += versions_[r];
+        }
+        producers_.assign(total, kNoPass);
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
-            for (const MergedUse& use : merged_[p]) {
-                auto key = std::make_pair(use.resource, use.version);
-                users_[key].push_back(p);
+            for (const MergedUse& use : merged(p)) {
                 if (!use.writes) continue;
-                auto produced = std::make_pair(use.resource, use.version + 1);
-                auto [it, inserted] = producer_.emplace(produced, p);
-                if (!inserted) {
-                    fail("version " + std::to_string(use.version + 1) + " of '" + resource(use.resource).name +
-                         "' is written by both pass '" + pass(it->second).name + "' and pass '" +
-                         pass(p).name + "'");
+                const uint32_t produced = use.version + 1;
+                uint32_t& producer = producers_[producerBegin_[use.resource] + produced];
+                if (producer != kNoPass) {
+                    fail("version " + std::to_string(produced) + " of '" + resource(use.resource).name +
+                         "' is written by both pass '" + pass(producer).name + "' and pass '" + pass(p).name + "'");
                 }
+                producer = p;
             }
         }
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
-            for (const MergedUse& use : merged_[p]) {
+            for (const MergedUse& use : merged(p)) {
                 if (use.version == 0) {
                     if (!resource(use.resource).import && !use.writes) {
                         fail(where(p, use.resource) + ": reads the transient before any pass writes it");
                     }
                     continue;
                 }
-                if (!producer_.count({use.resource, use.version})) {
+                if (producerOf(use.resource, use.version) == kNoPass) {
                     fail(where(p, use.resource) + ": reads version " + std::to_string(use.version) +
                          ", which no pass writes");
                 }
@@ -315,21 +362,20 @@ private:
         }
         for (uint32_t r = 0; r < graph_.resources.size(); ++r) {
             if (!resource(r).output) continue;
-            uint32_t last = 0;
-            for (const auto& [key, producer] : producer_) {
-                if (key.first == r) last = std::max(last, key.second);
-            }
-            if (last == 0) fail("output '" + resource(r).name + "' is never written");
-            stack.push_back(producer_.at({r, last}));
+            // The last version written is the highest one with a producer.
+            uint32_t last = versions_[r];
+            while (last > 0 && producerOf(r, last - 1) == kNoPass) --last;
+            if (last <= 1) fail("output '" + resource(r).name + "' is never written");
+            stack.push_back(producerOf(r, last - 1));
         }
         while (!stack.empty()) {
             uint32_t p = stack.back();
             stack.pop_back();
             if (needed_[p]) continue;
             needed_[p] = true;
-            for (const MergedUse& use : merged_[p]) {
+            for (const MergedUse& use : merged(p)) {
                 if (use.version == 0 || use.discardsPrevious) continue;
-                stack.push_back(producer_.at({use.resource, use.version}));
+                stack.push_back(producerOf(use.resource, use.version));
             }
         }
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
@@ -341,20 +387,30 @@ private:
     // pass that overwrites it), then Kahn's algorithm, lowest declaration index first.
     void order() {
         const uint32_t n = static_cast<uint32_t>(graph_.passes.size());
-        std::vector<std::set<uint32_t>> successors(n);
-        std::vector<uint32_t> indegree(n, 0);
+        std::vector<std::pair<uint32_t, uint32_t>> edges;
         auto edge = [&](uint32_t from, uint32_t to) {
-            if (from == to || !needed_[from] || !needed_[to]) return;
-            if (successors[from].insert(to).second) ++indegree[to];
+            if (from == kNoPass || to == kNoPass || from == to || !needed_[from] || !needed_[to]) return;
+            edges.emplace_back(from, to);
         };
         for (uint32_t p = 0; p < n; ++p) {
-            for (const MergedUse& use : merged_[p]) {
-                auto produced = producer_.find({use.resource, use.version});
-                if (use.version > 0 && produced != producer_.end()) edge(produced->second, p);
-                if (!use.writes) continue;
-                for (uint32_t user : users_[{use.resource, use.version}]) edge(user, p);
+            for (const MergedUse& use : merged(p)) {
+                if (use.version > 0) edge(producerOf(use.resource, use.version), p);
+                // Anti-dependence: whoever overwrites the version this pass names comes after it.
+                edge(p, producerOf(use.resource, use.version + 1));
             }
         }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        Successors successors;
+        successors.begin.assign(n + 1, 0);
+        successors.to.reserve(edges.size());
+        std::vector<uint32_t> indegree(n, 0);
+        for (const auto& [from, to] : edges) {
+            ++successors.begin[from + 1];
+            successors.to.push_back(to);
+            ++indegree[to];
+        }
+        for (uint32_t p = 0; p < n; ++p) successors.begin[p + 1] += successors.begin[p];
         std::priority_queue<uint32_t, std::vector<uint32_t>, std::greater<>> ready;
         for (uint32_t p = 0; p < n; ++p) {
             if (needed_[p] && indegree[p] == 0) ready.push(p);
@@ -366,7 +422,7 @@ private:
             compiled.decl = p;
             compiled.name = pass(p).name;
             compiled.lane = laneOf(pass(p));
-            for (uint32_t next : successors[p]) {
+            for (uint32_t next : successors.of(p)) {
                 if (--indegree[next] == 0) ready.push(next);
             }
         }
@@ -374,7 +430,7 @@ private:
         if (out_.passes.size() != neededCount) reportCycle(successors, indegree);
     }
 
-    [[noreturn]] void reportCycle(const std::vector<std::set<uint32_t>>& successors,
+    [[noreturn]] void reportCycle(const Successors& successors,
                                   const std::vector<uint32_t>& indegree) const {
         // Walk the passes that never became ready: each has a predecessor among them, so the walk
         // must revisit a pass, and the revisited stretch is a cycle.
@@ -384,7 +440,7 @@ private:
         std::map<uint32_t, size_t> seen{{start, 0}};
         while (true) {
             uint32_t current = path.back(), next = current;
-            for (uint32_t s : successors[current]) {
+            for (uint32_t s : successors.of(current)) {
                 if (indegree[s] > 0) {
                     next = s;
                     break;
@@ -409,6 +465,9 @@ private:
                 Batch& batch = out_.batches.emplace_back();
                 batch.lane = compiled.lane;
                 batch.value = ++count[static_cast<size_t>(compiled.lane)];
+                uint32_t length = 1;  // sized once: a batch's list would otherwise grow pass by pass
+                while (i + length < out_.passes.size() && out_.passes[i + length].lane == compiled.lane) ++length;
+                batch.passes.reserve(length);
             }
             out_.batches.back().passes.push_back(i);
             compiled.batch = static_cast<uint32_t>(out_.batches.size() - 1);
@@ -424,7 +483,10 @@ private:
             res.transient = !resource(r).import;
             res.layers = resource(r).kind == ResourceKind::Image && resource(r).image.perView ? graph_.viewCount : 1;
         }
-        std::vector<std::set<uint32_t>> families(graph_.resources.size());
+        // Sorted; a resource is used on at most one family per lane, so the arena holds them.
+        std::vector<std::pmr::vector<uint32_t>> families;
+        families.reserve(graph_.resources.size());
+        for (size_t r = 0; r < graph_.resources.size(); ++r) families.emplace_back(&arena_);
         for (uint32_t i = 0; i < out_.passes.size(); ++i) {
             const CompiledPass& compiled = out_.passes[i];
             for (const ResourceUse& use : pass(compiled.decl).uses) {
@@ -434,7 +496,10 @@ private:
                 res.lastPass = i;
                 res.imageUsage |= accessInfo(use.access).imageUsage;
                 res.bufferUsage |= accessInfo(use.access).bufferUsage;
-                families[use.resource].insert(out_.lanes[static_cast<size_t>(compiled.lane)].family);
+                std::pmr::vector<uint32_t>& used = families[use.resource];
+                const uint32_t family = out_.lanes[static_cast<size_t>(compiled.lane)].family;
+                auto at = std::lower_bound(used.begin(), used.end(), family);
+                if (at == used.end() || *at != family) used.insert(at, family);
             }
         }
         for (uint32_t r = 0; r < graph_.resources.size(); ++r) {
@@ -479,50 +544,76 @@ private:
             res.heap = plan.placements[i].heap;
             res.offset = plan.placements[i].offset;
         }
-        for (size_t i = 0; i < requests.size(); ++i) findAliases(requests, placedResource, i);
+        findAliases(requests, placedResource);
     }
 
-    // The earlier transients whose memory transient i reuses, latest first. One that a later
-    // occupant's range covers is left out: that occupant already started after it, and transient i
-    // starts after that occupant, so the order holds without the older dependency.
-    void findAliases(const std::vector<PlacementRequest>& requests, const std::vector<uint32_t>& placedResource,
-                     size_t i) {
-        CompiledResource& res = out_.resources[placedResource[i]];
-        std::vector<size_t> candidates;
-        for (size_t j = 0; j < requests.size(); ++j) {
-            const CompiledResource& other = out_.resources[placedResource[j]];
-            const bool earlier = requests[j].lastPass < requests[i].firstPass;
-            const bool sameMemory = other.heap == res.heap && other.offset < res.offset + res.size &&
-                                    res.offset < other.offset + other.size;
-            if (earlier && sameMemory) candidates.push_back(j);
-        }
-        std::sort(candidates.begin(), candidates.end(), [&](size_t a, size_t b) {
-            return requests[a].lastPass != requests[b].lastPass ? requests[a].lastPass > requests[b].lastPass : a < b;
-        });
-        std::vector<size_t> kept;
-        for (size_t j : candidates) {
-            const CompiledResource& older = out_.resources[placedResource[j]];
-            const VkDeviceSize begin = std::max(older.offset, res.offset);
-            const VkDeviceSize end = std::min(older.offset + older.size, res.offset + res.size);
-            const bool covered = std::any_of(kept.begin(), kept.end(), [&](size_t k) {
-                const CompiledResource& later = out_.resources[placedResource[k]];
-                return requests[j].lastPass < requests[k].firstPass && later.offset <= begin &&
-                       end <= later.offset + later.size;
+    // For each transient, the earlier transients whose memory it reuses, latest first. One that a
+    // later occupant's range covers is left out: that occupant already started after it, and the
+    // transient starts after that occupant, so the order holds without the older dependency.
+    //
+    // Each heap's transients are walked backwards from the latest that ends before this one starts,
+    // and the walk stops as soon as nothing older can add an alias: when none of the older ones
+    // reaches this one's memory, or one already kept covers all of it they reach. Memory overlap
+    // implies disjoint lifetimes (the plan's invariant), so every older one it skips is covered.
+    void findAliases(const std::vector<PlacementRequest>& requests, const std::vector<uint32_t>& placedResource) {
+        auto placed = [&](size_t i) -> const CompiledResource& { return out_.resources[placedResource[i]]; };
+        struct Reach {
+            VkDeviceSize lowest;  // over this entry and every one before it in the heap's list
+            VkDeviceSize highest;
+        };
+        std::vector<std::vector<size_t>> byEnd(out_.heaps.size());  // per heap: by last pass, then index descending
+        for (size_t i = 0; i < requests.size(); ++i) byEnd[placed(i).heap].push_back(i);
+        std::vector<std::vector<Reach>> reach(out_.heaps.size());
+        for (size_t h = 0; h < byEnd.size(); ++h) {
+            std::sort(byEnd[h].begin(), byEnd[h].end(), [&](size_t a, size_t b) {
+                return requests[a].lastPass != requests[b].lastPass ? requests[a].lastPass < requests[b].lastPass : a > b;
             });
-            if (!covered) kept.push_back(j);
+            Reach sofar{~VkDeviceSize{0}, 0};
+            for (size_t i : byEnd[h]) {
+                sofar = {std::min(sofar.lowest, placed(i).offset), std::max(sofar.highest, placed(i).offset + placed(i).size)};
+                reach[h].push_back(sofar);
+            }
         }
-        for (size_t j : kept) res.aliases.push_back(placedResource[j]);
-        std::sort(res.aliases.begin(), res.aliases.end());
+        std::vector<size_t> kept;
+        for (size_t i = 0; i < requests.size(); ++i) {
+            CompiledResource& res = out_.resources[placedResource[i]];
+            const std::vector<size_t>& list = byEnd[res.heap];
+            auto covers = [&](size_t k, VkDeviceSize begin, VkDeviceSize end) {
+                return placed(k).offset <= begin && end <= placed(k).offset + placed(k).size;
+            };
+            const auto endsBefore = std::partition_point(list.begin(), list.end(), [&](size_t j) {
+                return requests[j].lastPass < requests[i].firstPass;
+            });
+            kept.clear();
+            for (size_t at = static_cast<size_t>(endsBefore - list.begin()); at-- > 0;) {
+                const VkDeviceSize lowest = std::max(reach[res.heap][at].lowest, res.offset);
+                const VkDeviceSize highest = std::min(reach[res.heap][at].highest, res.offset + res.size);
+                if (lowest >= highest) break;
+                if (std::any_of(kept.begin(), kept.end(), [&](size_t k) { return covers(k, lowest, highest); })) break;
+                const size_t j = list[at];
+                const CompiledResource& older = placed(j);
+                const VkDeviceSize begin = std::max(older.offset, res.offset);
+                const VkDeviceSize end = std::min(older.offset + older.size, res.offset + res.size);
+                if (begin >= end) continue;
+                const bool covered = std::any_of(kept.begin(), kept.end(), [&](size_t k) {
+                    return requests[j].lastPass < requests[k].firstPass && covers(k, begin, end);
+                });
+                if (!covered) kept.push_back(j);
+            }
+            for (size_t j : kept) res.aliases.push_back(placedResource[j]);
+            std::sort(res.aliases.begin(), res.aliases.end());
+        }
     }
 
     // The hazard walk: each use is checked against the resource's last writes and the reads since;
     // a dependency on the same lane becomes a barrier, one across lanes a semaphore wait (which
     // orders all memory) plus, where the layout changes, a barrier chained from the wait's stages.
     void synchronize() {
-        states_.resize(graph_.resources.size());
+        states_.reserve(graph_.resources.size());
+        for (size_t r = 0; r < graph_.resources.size(); ++r) states_.emplace_back(&arena_);
         for (uint32_t i = 0; i < out_.passes.size(); ++i) {
             CompiledPass& compiled = out_.passes[i];
-            for (const MergedUse& use : merged_[compiled.decl]) {
+            for (const MergedUse& use : merged(compiled.decl)) {
                 const CompiledResource& res = out_.resources[use.resource];
                 if (res.firstPass == i) initialState(use.resource);
                 applyUse(compiled, use, compiled.before);
@@ -673,10 +764,21 @@ private:
     const GraphDecl& graph_;
     const DeviceDesc& device_;
     CompiledGraph out_;
-    std::vector<std::vector<MergedUse>> merged_;
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> producer_;
-    std::map<std::pair<uint32_t, uint32_t>, std::vector<uint32_t>> users_;
+    // Each pass's merged uses, pass p's at [mergedBegin_[p], mergedBegin_[p + 1]).
+    std::vector<MergedUse> mergedStore_;
+    std::vector<uint32_t> mergedBegin_;
+    std::span<const MergedUse> merged(uint32_t p) const {
+        return {mergedStore_.data() + mergedBegin_[p], mergedBegin_[p + 1] - mergedBegin_[p]};
+    }
+    static constexpr uint32_t kNoPass = ~0u;
+    uint32_t producerOf(uint32_t r, uint32_t version) const {
+        return version < versions_[r] ? producers_[producerBegin_[r] + version] : kNoPass;
+    }
+    std::vector<uint32_t> versions_;       // per resource: how many versions are named or written
+    std::vector<uint32_t> producerBegin_;  // per resource: where its versions start in producers_
+    std::vector<uint32_t> producers_;      // the pass writing each version, or kNoPass
     std::vector<bool> needed_;
+    std::pmr::monotonic_buffer_resource arena_;  // released as a whole when compile() returns
     std::vector<HazardState> states_;
 };
 

@@ -65,11 +65,6 @@ VkAttachmentLoadOp loadOpOf(LoadOp load) {
 
 }  // namespace
 
-VkImage PassContext::image(uint32_t resource) const { return resources->at(resource).image; }
-VkImageView PassContext::view(uint32_t resource) const { return resources->at(resource).view; }
-VkBuffer PassContext::buffer(uint32_t resource) const { return resources->at(resource).buffer; }
-const vk::ImageInfo& PassContext::imageInfo(uint32_t resource) const { return resources->at(resource).info; }
-
 DeviceDesc describeDevice(const vk::Context& context, const GraphDecl& graph) {
     DeviceDesc desc;
     desc.name = context.deviceName();
@@ -350,13 +345,12 @@ void Executor::recordPass(Slot& slot, VkCommandBuffer cmd, uint32_t passIndex) {
     };
     emit(compiled.before);
 
-    PassContext ctx;
+    PassContext ctx(decl, graph_.resources, slot.bound);
     ctx.cmd = cmd;
     ctx.context = &context_;
     ctx.frameIndex = frameIndex_;
     ctx.slot = currentSlot_;
     ctx.viewCount = compiled_.viewCount;
-    ctx.resources = &slot.bound;
 
     std::vector<VkRenderingAttachmentInfo> colors;
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};

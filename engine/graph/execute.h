@@ -8,6 +8,7 @@
 
 #include "engine/graph/compiled.h"
 #include "engine/graph/desc.h"
+#include "engine/graph/pass_context.h"
 #include "engine/vk/context.h"
 #include "engine/vk/resources.h"
 #include "engine/vk/timestamps.h"
@@ -24,30 +25,6 @@
 #include <vector>
 
 namespace phantom::graph {
-
-// What a pass's record function sees: its command buffer and the physical resources of this frame.
-class PassContext {
-public:
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    const vk::Context* context = nullptr;
-    uint64_t frameIndex = 0;
-    uint32_t slot = 0;
-    uint32_t viewCount = 1;
-    VkExtent2D renderArea{};  // graphics passes: the attachments' extent
-
-    VkImage image(uint32_t resource) const;
-    VkImageView view(uint32_t resource) const;
-    VkBuffer buffer(uint32_t resource) const;
-    const vk::ImageInfo& imageInfo(uint32_t resource) const;
-
-    struct Bound {
-        VkImage image = VK_NULL_HANDLE;
-        VkImageView view = VK_NULL_HANDLE;
-        VkBuffer buffer = VK_NULL_HANDLE;
-        vk::ImageInfo info;
-    };
-    const std::vector<Bound>* resources = nullptr;
-};
 
 struct ImportedImage {
     VkImage image = VK_NULL_HANDLE;

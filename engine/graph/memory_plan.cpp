@@ -1,5 +1,7 @@
 #include "engine/graph/memory_plan.h"
 
+#include "engine/graph/lifetime_index.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -16,7 +18,7 @@ struct Range {
 };
 
 // The lowest offset >= 0, aligned, where [offset, offset + size) misses every busy range.
-VkDeviceSize lowestFreeOffset(std::vector<Range> busy, VkDeviceSize size, VkDeviceSize alignment) {
+VkDeviceSize lowestFreeOffset(std::vector<Range>& busy, VkDeviceSize size, VkDeviceSize alignment) {
     std::sort(busy.begin(), busy.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });
     VkDeviceSize offset = 0;
     for (const Range& range : busy) {
@@ -40,29 +42,34 @@ MemoryPlan planMemory(const std::vector<PlacementRequest>& requests) {
     std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
         return requests[a].requirements.size > requests[b].requirements.size;
     });
+    uint32_t passCount = 0;
+    for (const PlacementRequest& request : requests) passCount = std::max(passCount, request.lastPass + 1);
 
-    std::vector<uint32_t> placed;
+    // Per heap, the placed requests by lifetime: each placement asks only about the requests that
+    // are live with it, so the plan costs what the overlaps cost, not what all pairs would.
+    std::vector<LifetimeIndex> placed;
+    std::vector<Range> busy;
     for (uint32_t index : order) {
         const PlacementRequest& request = requests[index];
         uint32_t heap = 0;
         for (; heap < plan.heaps.size(); ++heap) {
             if (plan.heaps[heap].memoryTypeBits & request.requirements.memoryTypeBits) break;
         }
-        if (heap == plan.heaps.size()) plan.heaps.push_back({0, request.requirements.memoryTypeBits});
-
-        std::vector<Range> busy;
-        for (uint32_t other : placed) {
-            if (plan.placements[other].heap == heap && lifetimesOverlap(request, requests[other])) {
-                VkDeviceSize begin = plan.placements[other].offset;
-                busy.push_back({begin, begin + requests[other].requirements.size});
-            }
+        if (heap == plan.heaps.size()) {
+            plan.heaps.push_back({0, request.requirements.memoryTypeBits});
+            placed.emplace_back(passCount);
         }
-        VkDeviceSize offset =
-            lowestFreeOffset(std::move(busy), request.requirements.size, request.requirements.alignment);
+
+        busy.clear();
+        placed[heap].forEachOverlapping(request.firstPass, request.lastPass, [&](uint32_t other) {
+            const VkDeviceSize begin = plan.placements[other].offset;
+            busy.push_back({begin, begin + requests[other].requirements.size});
+        });
+        const VkDeviceSize offset = lowestFreeOffset(busy, request.requirements.size, request.requirements.alignment);
         plan.placements[index] = {heap, offset};
         plan.heaps[heap].size = std::max(plan.heaps[heap].size, offset + request.requirements.size);
         plan.heaps[heap].memoryTypeBits &= request.requirements.memoryTypeBits;
-        placed.push_back(index);
+        placed[heap].insert(index, request.firstPass, request.lastPass);
     }
     return plan;
 }
