@@ -31,6 +31,7 @@ add_executable(phantom-conformance
   phantom-conformance/case_fire_particles.cpp
   phantom-conformance/case_fire_same_seed.cpp
   phantom-conformance/case_frames_in_flight.cpp
+  phantom-conformance/case_light_64_shadowed_8.cpp
   phantom-conformance/case_light_budget_unshadowed.cpp
   phantom-conformance/case_light_phantom_brighten.cpp
   phantom-conformance/case_light_phantom_darken_f005.cpp

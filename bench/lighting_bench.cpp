@@ -1,8 +1,9 @@
 // The virtual lights' cost per frame and the shadow budget's error (issue 4): a phantom floor and a
 // phantom box (real objects) with a virtual sphere on the floor, point lights in a ring above, a
-// synthetic linear camera image. Per frame the whole MixedRealityLighting sequence: phantom
-// coverage, objects' ambient, per shadow-casting light silhouettes + volumes + stencil + S + object
-// light, the unshadowed lights, the brighten composite. Occluders: the sphere and the phantom box.
+// synthetic linear camera image. Per frame the whole MixedRealityLighting sequence: the surfaces
+// drawn once, per shadow-casting light silhouettes + volumes resolved into its shadow-mask bit, the
+// light list and the one shading pass (every light, the brighten composite). Occluders: the sphere
+// and the phantom box.
 // GPU time: the sum of the executor's per-pass timestamps, median over the measured frames after
 // warm-up, two frames in flight. Accuracy: the sRGB frame against the Embree reference with every
 // light shadowed (engine/reference/light_reference), so a budget below the light count shows the
@@ -129,6 +130,7 @@ struct Config {
 
 struct Figures {
     double frameMs = 0;
+    size_t passes = 0;
     int maxLevels = 0;
     double overOneLevel = 0;  // share of pixels more than 1 sRGB level from the reference
 };
@@ -249,6 +251,7 @@ Figures measure(vk::Context& context, const Config& config) {
     passes::MixedRealityLighting lighting(context, kDepthStencil, kFrame);
     const passes::MixedRealityOutputs out = lighting.add(graph, frame);
     graph.markOutput(passes::addReadback(graph, "copy_frame", out.frame, readbackRef));
+    const size_t passCount = graph.decl().passes.size();
 
     Executor executor(context, kFramesInFlight);
     executor.setGraph(graph.take());
@@ -278,6 +281,7 @@ Figures measure(vk::Context& context, const Config& config) {
     }
     Figures figures;
     figures.frameMs = median(frameMs);
+    figures.passes = passCount;
     if (!config.accuracy) return figures;
 
     reference::LightingScene scene;
@@ -310,7 +314,7 @@ int main(int argc, char** argv) {
     return phantom::bench::runGpuBench(argc, argv, "phantom_lighting_bench", [](vk::Context& context) {
         std::printf("# Virtual lights: the mixed-reality lighting sequence\n\nDevice: %s. A phantom floor and box, a "
                     "virtual sphere (2.2k triangles), point lights in a ring; the whole sequence of "
-                    "passes/mixed_reality_lighting (S, lit objects, shadow volumes, composite). GPU frame: the sum of "
+                    "passes/mixed_reality_lighting (surfaces once, shadow volumes into mask bits, one shading pass). GPU frame: the sum of "
                     "the per-pass timestamps, median of %d frames (%d in flight) after %d warm-up frames.\n\n",
                     context.deviceName().c_str(), kMeasuredFrames, kFramesInFlight, kWarmupFrames);
         std::printf("## Shadow-casting lights\n\n| lights (all shadowed) | 640x480 GPU frame ms | 1280x720 GPU frame ms |\n"
@@ -319,6 +323,15 @@ int main(int argc, char** argv) {
             const Figures small = measure(context, {lights, std::numeric_limits<size_t>::max(), 640, 480, false});
             const Figures large = measure(context, {lights, std::numeric_limits<size_t>::max(), 1280, 720, false});
             std::printf("| %u | %.3f | %.3f |\n", lights, small.frameMs, large.frameMs);
+            std::fflush(stdout);
+        }
+        std::printf("\n## One shading pass: N lights of which 2 cast shadows (640x480)\n\n"
+                    "| lights | GPU frame ms | passes (incl. readback) | ratio to 2 lights |\n|---|---|---|---|\n");
+        double twoLights = 0;
+        for (uint32_t lights : {2u, 16u, 64u}) {
+            const Figures f = measure(context, {lights, 2, 640, 480, false});
+            if (lights == 2) twoLights = f.frameMs;
+            std::printf("| %u | %.3f | %zu | %.2f |\n", lights, f.frameMs, f.passes, f.frameMs / twoLights);
             std::fflush(stdout);
         }
         std::printf("\n## Shadow budget: 8 lights, N of them shadowed (320x240), against the Embree reference with all "

@@ -9,10 +9,10 @@ add_library(phantom_passes STATIC
   fire_light_placement.cpp
   fire_particles.cpp
   fullscreen_image.cpp
-  lit_object.cpp
+  light_shading.cpp
+  lit_surfaces.cpp
   mixed_reality_lighting.cpp
   phantom_depth.cpp
-  phantom_light.cpp
   plane_irradiance.cpp
   readback.cpp
   real_composite.cpp
@@ -20,6 +20,7 @@ add_library(phantom_passes STATIC
   sh_projection.cpp
   sh_vertex_lighting.cpp
   shadow_mask.cpp
+  shadow_mask_bits.cpp
   shadow_silhouette.cpp
   shadow_volume_stencil.cpp
   spin_triangle.cpp)

@@ -1,5 +1,5 @@
-// What the lighting passes (phantom_light, lit_object, mixed_reality_lighting) draw: a mesh with
-// world-space lighting inputs, and the pipeline state they share for shaders/lit_surface.*.
+// What the lighting passes (lit_surfaces, mixed_reality_lighting) draw: a mesh with world-space
+// lighting inputs, and how lit_surface.vert/.frag receive one.
 #pragma once
 
 #include "passes/draw_mesh.h"
@@ -32,46 +32,22 @@ struct LitMesh {
 struct LitSurfacePush {
     glm::mat4 clipFromModel;
     glm::vec4 worldFromModelRows[3];
-    glm::vec4 material;  // ambient draw: rgb = albedo x ambient, w = -1; light draw: rgb = albedo, w = light index
+    glm::vec4 material;  // rgb: albedo (phantoms: 1), w: the surface kind (kLitPhantom or kLitObject)
 };
 static_assert(sizeof(LitSurfacePush) == 128, "lit_surface push block");
 
-enum class LitDraw {
-    Coverage,  // depth written (less-or-equal), colour = albedo x ambient with alpha 1
-    Light,     // depth tested equal-or-less, not written; stencil count 0 only; added to the colour
-};
+// The surface kind lit_surface.frag stores in the position's w (0 where nothing was drawn).
+constexpr float kLitPhantom = 1.0f;
+constexpr float kLitObject = 2.0f;
 
-inline vk::GraphicsPipelineDesc litSurfaceDesc(LitDraw draw, VkFormat colorFormat, VkFormat depthStencilFormat) {
-    vk::GraphicsPipelineDesc desc;
-    desc.vertexShader = "lit_surface.vert";
-    desc.fragmentShader = "lit_surface.frag";
-    desc.vertexInput = {sizeof(LitVertex), {VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT}};
-    desc.colorFormats = {colorFormat};
-    desc.depthFormat = desc.stencilFormat = depthStencilFormat;
-    desc.depthTest = true;
-    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
-    if (draw == LitDraw::Coverage) {
-        desc.depthWrite = true;
-    } else {
-        desc.blend = vk::GraphicsPipelineDesc::Blend::Additive;
-        desc.stencilTest = true;
-        desc.stencilFront = {VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_COMPARE_OP_EQUAL, 0xff, 0, 0};
-        desc.stencilBack = desc.stencilFront;
-    }
-    return desc;
-}
-
-// `lightIndex` < 0: the ambient draw (albedo x `ambient`); phantoms have albedo 1.
 inline void recordLitMeshes(const graph::PassContext& ctx, const vk::PipelineLayout& layout,
-                            const std::vector<LitMesh>& meshes, const glm::mat4& clipFromWorld, const glm::vec3& ambient,
-                            int lightIndex, bool phantoms) {
+                            const std::vector<LitMesh>& meshes, const glm::mat4& clipFromWorld, bool phantoms) {
     for (const LitMesh& mesh : meshes) {
-        const glm::vec3 albedo = phantoms ? glm::vec3(1.0f) : mesh.baseColor;
         LitSurfacePush push{};
         push.clipFromModel = clipFromWorld * mesh.worldFromModel;
         const glm::mat4 rows = glm::transpose(mesh.worldFromModel);
         for (int r = 0; r < 3; ++r) push.worldFromModelRows[r] = rows[r];
-        push.material = lightIndex < 0 ? glm::vec4(albedo * ambient, -1.0f) : glm::vec4(albedo, float(lightIndex));
+        push.material = phantoms ? glm::vec4(1.0f, 1.0f, 1.0f, kLitPhantom) : glm::vec4(mesh.baseColor, kLitObject);
         vkCmdPushConstants(ctx.cmd, layout.handle(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(push), &push);
         VkBuffer buffer = ctx.buffer(mesh.vertices.id);

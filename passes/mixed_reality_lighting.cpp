@@ -1,8 +1,10 @@
 #include "passes/mixed_reality_lighting.h"
 
 #include "passes/light_checks.h"
+#include "passes/light_list.h"
 #include "passes/shadow_light_budget.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -12,91 +14,101 @@ using namespace phantom::graph;
 
 namespace {
 
-constexpr VkFormat kLightFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+void checkPerLight(const std::vector<bool>& flags, size_t lights, const char* what) {
+    if (!flags.empty() && flags.size() != lights) {
+        throw std::invalid_argument(std::string("mixed-reality lighting: ") + what + " has " +
+                                    std::to_string(flags.size()) + " entries for " + std::to_string(lights) + " lights");
+    }
+}
 
 }  // namespace
 
 MixedRealityLighting::MixedRealityLighting(const vk::Context& context, VkFormat depthStencilFormat,
                                            VkFormat frameFormat)
     : depthStencilFormat_(depthStencilFormat),
-      phantomLight_(context, kLightFormat, depthStencilFormat),
-      litObject_(context, kLightFormat, depthStencilFormat),
+      surfaces_(context, depthStencilFormat, ShadowMaskBitsPass::kMaskFormat),
       silhouettes_(context),
-      stencil_(context, depthStencilFormat),
-      composite_(context, frameFormat) {}
+      maskBits_(context, depthStencilFormat),
+      shading_(context, frameFormat) {}
 
 MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRealityFrame& frame) {
-    for (size_t i = 0; i < frame.lights.size(); ++i) validateLight(frame.lights[i], "light " + std::to_string(i));
+    const size_t lightCount = frame.lights.size();
+    for (size_t i = 0; i < lightCount; ++i) validateLight(frame.lights[i], "light " + std::to_string(i));
     frame.mode.validate();
     const uint32_t width = frame.view.width, height = frame.view.height;
     if (width == 0 || height == 0) throw std::invalid_argument("mixed-reality lighting: the view is empty");
+    checkPerLight(frame.castsShadows, lightCount, "castsShadows");
+    checkPerLight(frame.gpuWritten, lightCount, "gpuWritten");
     std::vector<WorldBounds> occluderBounds;
     for (const LightingOccluder& o : frame.occluders) occluderBounds.push_back(o.bounds);
 
     MixedRealityOutputs out;
-    if (!frame.castsShadows.empty() && frame.castsShadows.size() != frame.lights.size()) {
-        throw std::invalid_argument("mixed-reality lighting: castsShadows has " + std::to_string(frame.castsShadows.size()) +
-                                    " entries for " + std::to_string(frame.lights.size()) + " lights");
+    out.culled.assign(lightCount, false);
+    for (size_t i = 0; i < lightCount; ++i) {
+        const bool gpu = !frame.gpuWritten.empty() && frame.gpuWritten[i];
+        out.culled[i] = !gpu && lightMissesView(frame.lights[i], frame.view);
     }
-    // The budget goes to the lights that may cast: the others compete with no contribution.
+    // The budget goes to the lights that may cast: the others compete with no contribution. The mask
+    // has a bit for at most kSlots of them. Culling does not take a light's volumes away, so the
+    // graph keeps its structure while a light's range enters and leaves the view; a culled light's
+    // mask pass draws nothing (empty scissor) and the shading pass does not list it.
     std::vector<GpuLight> candidates = frame.lights;
-    for (size_t i = 0; i < candidates.size(); ++i) {
+    for (size_t i = 0; i < lightCount; ++i) {
         if (!frame.castsShadows.empty() && !frame.castsShadows[i]) candidates[i].color = glm::vec4(0.0f);
     }
-    out.shadowed = chooseShadowedLights(candidates, frame.focus, frame.shadowBudget);
-    for (size_t i = 0; i < candidates.size(); ++i) {
+    out.shadowed = chooseShadowedLights(candidates, frame.focus,
+                                        std::min<size_t>(frame.shadowBudget, ShadowMaskBitsPass::kSlots));
+    for (size_t i = 0; i < lightCount; ++i) {
         if (!frame.castsShadows.empty() && !frame.castsShadows[i]) out.shadowed[i] = false;
     }
-    ResourceRef depth = graph.createImage("lighting_depth_stencil", {depthStencilFormat_, width, height, 1, false});
-    ResourceRef s = graph.createImage("phantom_light", {kLightFormat, width, height, 1, false});
-    ResourceRef objects = graph.createImage("object_color", {kLightFormat, width, height, 1, false});
 
-    const ColorDepth covered =
-        phantomLight_.addCoverage(graph, depth, s, frame.lightBuffer, frame.phantoms, frame.clipFromWorld);
-    s = covered.color;
-    const ColorDepth ambient = litObject_.addAmbient(graph, covered.depth, objects, frame.lightBuffer, frame.objects,
-                                                     frame.clipFromWorld, frame.objectAmbient);
-    objects = ambient.color;
-    depth = ambient.depth;
-
-    const auto addLight = [&](size_t i, const std::string& name) {
-        const auto index = static_cast<uint32_t>(i);
-        s = phantomLight_.addLight(graph, name, depth, s, frame.lightBuffer, index, frame.phantoms,
-                                   frame.clipFromWorld);
-        objects = litObject_.addLight(graph, name, depth, objects, frame.lightBuffer, index, frame.objects,
-                                      frame.clipFromWorld);
+    const ImageDesc size{VK_FORMAT_UNDEFINED, width, height, 1, false};
+    const auto image = [&](const char* name, VkFormat format) {
+        ImageDesc desc = size;
+        desc.format = format;
+        return graph.createImage(name, desc);
     };
-    bool anyUnshadowed = false;
-    for (size_t i = 0; i < frame.lights.size(); ++i) {
-        if (!out.shadowed[i]) {
-            anyUnshadowed = true;
-            continue;
+    LitSurfaceImages surfaces{image("lighting_depth_stencil", depthStencilFormat_),
+                              image("surface_position", LitSurfacesPass::kPositionFormat),
+                              image("surface_normal", LitSurfacesPass::kNormalFormat),
+                              image("surface_albedo", LitSurfacesPass::kAlbedoFormat),
+                              image("shadow_mask", ShadowMaskBitsPass::kMaskFormat)};
+    surfaces = surfaces_.add(graph, surfaces, frame.phantoms, frame.objects, frame.clipFromWorld);
+
+    LightShadingInputs shading;
+    uint32_t slot = 0;
+    for (size_t i = 0; i < lightCount; ++i) {
+        ShadingLight listed{static_cast<uint32_t>(i), std::nullopt};
+        if (out.shadowed[i]) {
+            const std::string name = "light" + std::to_string(i);
+            const ShadowLight light = shadowLightOf(frame.lights[i]);
+            const StencilMode mode = chooseStencilMode(frame.view, light, occluderBounds, frame.forcedVolumes);
+            std::vector<ShadowVolume> volumes;
+            for (size_t o = 0; o < frame.occluders.size(); ++o) {
+                const LightingOccluder& occluder = frame.occluders[o];
+                volumes.push_back(silhouettes_.add(graph, name + ".occluder" + std::to_string(o), occluder.buffer,
+                                                   *occluder.occluder, light, occluder.worldFromModel,
+                                                   mode == StencilMode::ZFail));
+            }
+            const ShadowMaskBitsPass::Written written =
+                maskBits_.add(graph, name, surfaces.depthStencil, surfaces.shadowMask, volumes, frame.clipFromWorld,
+                              mode, out.culled[i] ? PixelRect{} : lightScissor(frame.view, light), slot);
+            surfaces.depthStencil = written.depthStencil;
+            surfaces.shadowMask = written.mask;
+            listed.maskSlot = slot++;
         }
-        const std::string name = "light" + std::to_string(i);
-        const ShadowLight light = shadowLightOf(frame.lights[i]);
-        const StencilMode mode = chooseStencilMode(frame.view, light, occluderBounds, frame.forcedVolumes);
-        std::vector<ShadowVolume> volumes;
-        for (size_t o = 0; o < frame.occluders.size(); ++o) {
-            const LightingOccluder& occluder = frame.occluders[o];
-            volumes.push_back(silhouettes_.add(graph, name + ".occluder" + std::to_string(o), occluder.buffer,
-                                               *occluder.occluder, light, occluder.worldFromModel,
-                                               mode == StencilMode::ZFail));
-        }
-        depth = stencil_.add(graph, name, depth, volumes, frame.clipFromWorld, mode, lightScissor(frame.view, light),
-                             true);
-        addLight(i, name);
+        if (!out.culled[i]) shading.list.push_back(listed);
     }
-    if (anyUnshadowed) {
-        // A cleared stencil and no volume: every unshadowed light passes the count-0 test everywhere.
-        depth = stencil_.add(graph, "unshadowed", depth, {}, frame.clipFromWorld, StencilMode::ZPass,
-                             PixelRect{0, 0, width, height}, true);
-        for (size_t i = 0; i < frame.lights.size(); ++i) {
-            if (!out.shadowed[i]) addLight(i, "light" + std::to_string(i) + ".unshadowed");
-        }
-    }
-    out.phantomLight = s;
-    out.objectColor = objects;
-    out.frame = composite_.add(graph, frame.cameraLinear, s, objects, frame.frame, frame.mode);
+    shading.cameraLinear = frame.cameraLinear;
+    shading.surfaces = surfaces;
+    shading.lights = frame.lightBuffer;
+    shading.objectAmbient = frame.objectAmbient;
+    shading.mode = frame.mode;
+    shading.listCapacity = lightCount;
+    const LightShadingOutputs shaded = shading_.add(graph, shading, frame.frame, frame.intermediates);
+    out.frame = shaded.frame;
+    out.phantomLight = shaded.phantomLight;
+    out.objectColor = shaded.objectColor;
     return out;
 }
 

@@ -1,21 +1,22 @@
-// The per-frame sequence of virtual lights in a mixed-reality frame (issue 4; ARCHITECTURE §2,
+// The virtual lights of a mixed-reality frame (issue 4; issue 9, point 4; ARCHITECTURE §2,
 // "Illumination of real pixels" and "Stencil shadow volumes"), added to a graph as one recipe:
-//   1. phantom coverage: phantom depth, stencil 0, S alpha 1 on phantoms
-//   2. virtual objects' depth and albedo x ambient
-//   3. per shadow-casting light: stencil clear, silhouettes and volumes of every occluder (virtual
-//      objects, and the phantoms' casters when real-on-virtual or real-on-real shadows are wanted),
-//      the light added into S on phantoms and into the objects' colour, where the count is 0
-//   4. the lights beyond the shadow budget: one stencil clear, then each light added unshadowed
-//   5. the real composite (brighten or darken/restore) into the frame
-// Which lights cast shadows: passes/shadow_light_budget.h.
+//   1. lit_surfaces: phantoms and virtual objects drawn once (depth, and per pixel the nearest
+//      surface's position and kind, normal, albedo), the shadow mask cleared
+//   2. per shadow-casting light: its silhouettes, then one pass that counts its volumes into the
+//      stencil and resolves the count into the light's bit of the shadow mask, inside its scissor
+//   3. the light list (the lights that reach the view, culled on the CPU) and the one shading pass:
+//      every listed light with its mask bit, and the composite (brighten or darken/restore) into
+//      the frame; an unshadowed light costs no pass
+// Which lights cast shadows: passes/shadow_light_budget.h (at most ShadowMaskBitsPass::kSlots).
 #pragma once
 
 #include "engine/graph/builder.h"
 #include "passes/light_types.h"
+#include "passes/light_shading.h"
 #include "passes/lit_mesh.h"
-#include "passes/lit_object.h"
-#include "passes/phantom_light.h"
+#include "passes/lit_surfaces.h"
 #include "passes/real_composite.h"
+#include "passes/shadow_mask_bits.h"
 #include "passes/shadow_silhouette.h"
 #include "passes/shadow_volume_choice.h"
 #include "passes/shadow_volume_stencil.h"
@@ -45,19 +46,22 @@ struct MixedRealityFrame {
     glm::mat4 clipFromWorld{1.0f};  // infinite far plane, the same as `view`
     size_t shadowBudget = std::numeric_limits<size_t>::max();
     std::vector<bool> castsShadows;  // per light; empty: every light may; false ones light unshadowed
+    std::vector<bool> gpuWritten;    // per light; empty: none. Records the GPU writes (fire groups): never culled
     std::optional<StencilMode> forcedVolumes;  // z-pass or z-fail for every light instead of the choice
     glm::vec3 focus{0.0f};  // where the light budget measures contributions: the phantoms' bounds centre
     glm::vec3 objectAmbient{0.0f};  // ambient irradiance / pi at the virtual objects
     RealCompositeMode mode;
-    graph::ResourceRef cameraLinear;  // D, same size as the view
+    graph::ResourceRef cameraLinear;  // D: a sampled image that yields linear values, same size as the view
     graph::ResourceRef frame;          // the composite's target
+    bool intermediates = false;        // also write S and the object colour (the outputs below)
 };
 
 struct MixedRealityOutputs {
     graph::ResourceRef frame;
-    graph::ResourceRef phantomLight;  // S (RGBA16F, before the clamp)
-    graph::ResourceRef objectColor;   // lit virtual objects (RGBA16F, alpha: coverage)
+    std::optional<graph::ResourceRef> phantomLight;  // with intermediates: S (RGBA16F, before the clamp)
+    std::optional<graph::ResourceRef> objectColor;   // with intermediates: lit virtual objects (alpha: coverage)
     std::vector<bool> shadowed;       // per light: given shadow volumes this frame
+    std::vector<bool> culled;         // per light: misses the view, not in the shading pass's list
 };
 
 class MixedRealityLighting {
@@ -65,16 +69,15 @@ public:
     MixedRealityLighting(const vk::Context& context, VkFormat depthStencilFormat, VkFormat frameFormat);
 
     // Throws std::invalid_argument before adding anything when a light (named "light <i>") or the
-    // composite mode is bad, or a view size is zero.
+    // composite mode is bad, a view size is zero, or a per-light list has the wrong length.
     MixedRealityOutputs add(graph::GraphBuilder& graph, const MixedRealityFrame& frame);
 
 private:
     VkFormat depthStencilFormat_;
-    PhantomLightPass phantomLight_;
-    LitObjectPass litObject_;
+    LitSurfacesPass surfaces_;
     ShadowSilhouettePass silhouettes_;
-    ShadowVolumeStencilPass stencil_;
-    RealCompositePass composite_;
+    ShadowMaskBitsPass maskBits_;
+    LightShadingPass shading_;
 };
 
 }  // namespace phantom::passes

@@ -1,32 +1,26 @@
 #version 460
-#extension GL_GOOGLE_include_directive : require
-// One light's irradiance at the interpolated surface point, times the albedo (added per light); or,
-// for the ambient draw, albedo x ambient with the alpha 1 that marks the surface as covered. The
-// pipeline's stencil test has already removed the fragments in this light's shadow.
-#include "lights.glsl"
-
-layout(set = 0, binding = 0, std430) readonly buffer Lights {
-    Light lights[];
-};
-
+// The surface the shading pass lights in this pixel (passes/lit_surfaces.h), written once per frame
+// for the nearest phantom or virtual object: world position with the surface kind, the unit world
+// normal, the albedo; and zero into the shadow mask, which the shadow passes then fill.
 layout(push_constant) uniform Push {
     mat4 clipFromModel;
     vec4 worldFromModelRows[3];
-    vec4 material;
+    vec4 material;  // rgb: albedo (phantoms 1), w: kind (1 phantom, 2 virtual object)
 } push;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
-layout(location = 0) out vec4 outColor;
+layout(location = 0) out vec4 outPosition;
+layout(location = 1) out vec4 outNormal;
+layout(location = 2) out vec4 outAlbedo;
+layout(location = 3) out vec4 outMask;
 
 void main() {
-    if (push.material.w < 0.0) {
-        outColor = vec4(push.material.rgb, 1.0);
-        return;
-    }
     const float length2 = dot(worldNormal, worldNormal);
     // A vertex whose normal is undefined (zero) gets no light rather than a NaN.
     const vec3 n = length2 > 1e-20 ? worldNormal * inversesqrt(length2) : vec3(0.0);
-    const vec3 irradiance = lightIrradiance(lights[uint(push.material.w)], worldPosition, n);
-    outColor = vec4(push.material.rgb * irradiance, 0.0);
+    outPosition = vec4(worldPosition, push.material.w);
+    outNormal = vec4(n, 0.0);
+    outAlbedo = vec4(push.material.rgb, 0.0);
+    outMask = vec4(0.0);
 }

@@ -1,16 +1,14 @@
 #version 460
-// Phantoms and virtual objects drawn for lighting: world position and world normal per vertex,
-// interpolated for the fragment. Every pass that depth-tests equal-or-less against an earlier pass
-// of these meshes uses this shader with the same clip-from-model matrix and vertices, so the
-// depths match exactly. (No `invariant gl_Position`: glslang puts the decoration on a block member,
-// which SPIR-V validation flags.)
+// Phantoms and virtual objects drawn once for lighting (passes/lit_surfaces.h): world position and
+// world normal per vertex, interpolated for the fragment; the shadow volumes are depth tested
+// against the depth this draw leaves.
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 
 layout(push_constant) uniform Push {
     mat4 clipFromModel;
     vec4 worldFromModelRows[3];
-    vec4 material;  // ambient draw: rgb = albedo x ambient, w = -1; light draw: rgb = albedo, w = light index
+    vec4 material;  // rgb: albedo, w: surface kind
 } push;
 
 layout(location = 0) out vec3 worldPosition;

@@ -119,8 +119,9 @@ target_link_libraries(phantom_scene_assets_tests PRIVATE phantom_scene_runtime G
 target_compile_definitions(phantom_scene_assets_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_scene_assets_tests DISCOVERY_TIMEOUT 60)
 
-# Virtual lights on the CPU: the shadow budget and the Embree lighting reference against closed forms.
-add_executable(phantom_lighting_tests lighting/light_budget_test.cpp lighting/light_checks_test.cpp
+# Virtual lights on the CPU: the shadow budget, the view's light list and the Embree lighting reference
+# against closed forms.
+add_executable(phantom_lighting_tests lighting/light_budget_test.cpp lighting/light_checks_test.cpp lighting/light_list_test.cpp
   lighting/light_reference_test.cpp)
 target_include_directories(phantom_lighting_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_lighting_tests PRIVATE phantom_reference glm::glm GTest::gtest_main)

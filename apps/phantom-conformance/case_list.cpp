@@ -1,4 +1,5 @@
 #include "apps/phantom-conformance/cases.h"
+#include "apps/phantom-conformance/lighting_scene.h"
 
 namespace phantom::conformance {
 
@@ -63,6 +64,7 @@ std::vector<ConformanceCase> virtualLightingCases() {
         {"two_lights_additive", runTwoLightsAdditive, false},
         {"lighting_bad_input", runLightingBadInput, false},
         {"light_budget_unshadowed", runLightBudgetUnshadowed, false},
+        {"lights_64_shadowed_8", runSixtyFourLightsEightShadowed, false},
     };
 }
 

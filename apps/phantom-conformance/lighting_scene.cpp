@@ -157,6 +157,7 @@ LightingRun renderLighting(vk::Context& context, const LightingCaseScene& s) {
     frame.shadowBudget = s.shadowBudget;
     frame.objectAmbient = s.objectAmbient;
     frame.mode = s.mode;
+    frame.intermediates = true;
 
     std::vector<MeshBuffers> meshes;
     std::vector<std::unique_ptr<passes::ShadowOccluder>> occluders;
@@ -207,9 +208,10 @@ LightingRun renderLighting(vk::Context& context, const LightingCaseScene& s) {
 
     const passes::MixedRealityOutputs out = lighting.add(graph, frame);
     run.shadowed = out.shadowed;
+    run.culled = out.culled;
     graph.markOutput(passes::addReadback(graph, "copy_frame", out.frame, frameRef));
-    graph.markOutput(passes::addReadback(graph, "copy_phantom_light", out.phantomLight, lightRef));
-    graph.markOutput(passes::addReadback(graph, "copy_object_color", out.objectColor, objectRef));
+    graph.markOutput(passes::addReadback(graph, "copy_phantom_light", *out.phantomLight, lightRef));
+    graph.markOutput(passes::addReadback(graph, "copy_object_color", *out.objectColor, objectRef));
 
     runOneFrame(context, graph.take(), [&](Executor& executor) {
         for (const MeshBuffers& m : meshes) {

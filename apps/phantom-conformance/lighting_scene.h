@@ -1,7 +1,8 @@
 // What the virtual-lighting cases share (issue 4): a scene of phantoms and virtual objects in world
 // space (y up) under GpuLights, a real camera image behind it (tests/data/calib/left01.jpg at the
-// view's size, linear, half float), the GPU frame through passes/mixed_reality_lighting, and the
-// comparison of its sRGB output with engine/reference/light_reference after sRGB encoding.
+// view's size, linear, half float), the GPU frame through passes/mixed_reality_lighting (with S and
+// the object colour written too, for the finiteness check), and the comparison of its sRGB output
+// with engine/reference/light_reference after sRGB encoding.
 #pragma once
 
 #include "apps/phantom-conformance/conformance_case.h"
@@ -48,6 +49,7 @@ struct LightingRun {
     std::vector<uint16_t> objectColor;  // RGBA16F bits
     std::vector<glm::dvec3> camera;     // D as uploaded (half values, decoded)
     std::vector<bool> shadowed;
+    std::vector<bool> culled;  // not in the shading pass's light list
     std::vector<std::string> casterReports;  // per occluder (objects, then phantoms)
 };
 
@@ -70,6 +72,9 @@ LightingComparison compareLighting(const LightingCaseScene& scene, const Lightin
 // shadowed pixels the case is about (`needPhantomShadow`, `needObjectShadow`).
 CaseResult lightingResult(const LightingCaseScene& scene, const LightingRun& run, bool needPhantomShadow,
                           bool needObjectShadow);
+
+// The case of issue 9 (case_light_64_shadowed_8.cpp), declared here beside the scene it uses.
+CaseResult runSixtyFourLightsEightShadowed(vk::Context& context);
 
 // The default lighting scene: a phantom plane (a real table), a virtual box on it, a flashlight and a point light.
 LightingCaseScene phantomPlaneScene();

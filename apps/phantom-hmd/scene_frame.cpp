@@ -251,6 +251,7 @@ ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameSt
     passes::MixedRealityFrame mr;
     mr.lights = state.lights;
     for (const SceneLight& light : assets_.lights) mr.castsShadows.push_back(light.castsShadows);
+    mr.gpuWritten.assign(mr.lights.size(), false);
     fireParticles_->setTime(state.seconds);
     for (size_t f = 0; f < assets_.fires.size(); ++f) {
         const SceneFire& fire = assets_.fires[f];
@@ -265,6 +266,7 @@ ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameSt
                                      static_cast<uint32_t>(mr.lights.size()), glm::mat4(fire.worldFromFire));
         mr.lights.resize(mr.lights.size() + fire.groups);  // their records are the GPU's: not for the budget
         mr.castsShadows.resize(mr.lights.size(), false);
+        mr.gpuWritten.resize(mr.lights.size(), true);
     }
     mr.lightBuffer = lights;
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());

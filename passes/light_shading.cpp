@@ -1,0 +1,109 @@
+#include "passes/light_shading.h"
+
+#include "engine/graph/execute.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace phantom::passes {
+
+using namespace phantom::graph;
+
+namespace {
+
+struct Push {  // light_shading.glsl's block
+    glm::vec4 mode;
+    glm::vec4 ambient;
+    glm::uvec4 counts;
+};
+
+constexpr VkDeviceSize kUpdateLimit = 65536;  // vkCmdUpdateBuffer's most bytes
+
+vk::GraphicsPipelineDesc shadingDesc(VkFormat frameFormat, bool intermediates) {
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "fullscreen.vert";
+    desc.fragmentShader = intermediates ? "light_shading_intermediates.frag" : "light_shading.frag";
+    desc.colorFormats = {frameFormat};
+    if (intermediates) {
+        desc.colorFormats.push_back(LightShadingPass::kIntermediateFormat);
+        desc.colorFormats.push_back(LightShadingPass::kIntermediateFormat);
+    }
+    return desc;
+}
+
+std::vector<vk::Binding> shadingBindings() {
+    std::vector<vk::Binding> bindings(5, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    return bindings;
+}
+
+}  // namespace
+
+LightShadingPass::LightShadingPass(const vk::Context& context, VkFormat frameFormat)
+    : sampler_(context, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, "light_shading.sampler"),
+      layout_(context, shadingBindings(), sizeof(Push), VK_SHADER_STAGE_FRAGMENT_BIT, "light_shading.layout"),
+      frameOnly_(context, layout_, shadingDesc(frameFormat, false), "light_shading"),
+      withIntermediates_(context, layout_, shadingDesc(frameFormat, true), "light_shading.intermediates") {}
+
+LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadingInputs& in, ResourceRef frame,
+                                          bool intermediates) {
+    in.mode.validate();
+    std::vector<uint32_t> entries = encodeLightList(in.list);
+    const uint32_t count = static_cast<uint32_t>(entries.size());
+    entries.resize(std::max<size_t>({entries.size(), in.listCapacity, 1}), 0u);  // a graph's buffer is never empty
+    const VkDeviceSize bytes = entries.size() * sizeof(uint32_t);
+    if (bytes > kUpdateLimit) throw std::invalid_argument("light shading: " + std::to_string(count) + " lights in view, more than the list holds");
+
+    ResourceRef list = graph.createBuffer("light_list", {bytes});
+    graph.addPass("light_list", QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        list = pass.write(list, Access::TransferDst);
+        return [entries, id = list.id](PassContext& ctx) {
+            vkCmdUpdateBuffer(ctx.cmd, ctx.buffer(id), 0, entries.size() * sizeof(uint32_t), entries.data());
+        };
+    });
+
+    const ImageDesc frameSize = graph.decl().resources.at(frame.id).image;
+    LightShadingOutputs out;
+    graph.addPass("light_shading", QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        pass.read(in.cameraLinear, Access::SampledFragment);
+        pass.read(in.surfaces.position, Access::SampledFragment);
+        pass.read(in.surfaces.normal, Access::SampledFragment);
+        pass.read(in.surfaces.albedo, Access::SampledFragment);
+        pass.read(in.surfaces.shadowMask, Access::SampledFragment);
+        pass.read(in.lights, Access::StorageReadGraphics);
+        pass.read(list, Access::StorageReadGraphics);
+        out.frame = pass.write(frame, Access::ColorAttachment, LoadOp::DontCare);
+        if (intermediates) {
+            const ImageDesc desc{kIntermediateFormat, frameSize.width, frameSize.height, 1, frameSize.perView};
+            out.phantomLight = pass.write(pass.createImage("phantom_light", desc), Access::ColorAttachment,
+                                          LoadOp::DontCare);
+            out.objectColor = pass.write(pass.createImage("object_color", desc), Access::ColorAttachment,
+                                         LoadOp::DontCare);
+        }
+        const Push push{glm::vec4(in.mode.kind == RealCompositeMode::Kind::Brighten ? 0.0f : 1.0f, in.mode.ambient, 0.0f, 0.0f),
+                        glm::vec4(in.objectAmbient, 0.0f), glm::uvec4(count, 0, 0, 0)};
+        const VkPipeline pipeline = intermediates ? withIntermediates_.handle() : frameOnly_.handle();
+        return [this, push, pipeline, d = in.cameraLinear.id, p = in.surfaces.position.id, n = in.surfaces.normal.id,
+                a = in.surfaces.albedo.id, m = in.surfaces.shadowMask.id, l = in.lights.id,
+                listId = list.id](PassContext& ctx) {
+            const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+            const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            vk::DescriptorPush()
+                .image(0, sampled, ctx.view(d), read, sampler_.handle())
+                .image(1, sampled, ctx.view(p), read, sampler_.handle())
+                .image(2, sampled, ctx.view(n), read, sampler_.handle())
+                .image(3, sampled, ctx.view(a), read, sampler_.handle())
+                .image(4, sampled, ctx.view(m), read, sampler_.handle())
+                .buffer(5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(l))
+                .buffer(6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(listId))
+                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+            vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+        };
+    });
+    return out;
+}
+
+}  // namespace phantom::passes

@@ -1,0 +1,61 @@
+// The one shading pass of the mixed-reality lighting (issue 9, point 4; docs/lights.md): a
+// full-screen triangle that, per pixel, lights the surface lit_surfaces left with every light of
+// the view's culled list (shadow-casting ones through their bit of the shadow mask) and writes the
+// composite: brighten or darken/restore for the real pixels, the lit virtual objects over them. An
+// unshadowed light costs a loop iteration, not a pass.
+//   light list: a small pass writes the list (vkCmdUpdateBuffer) into a buffer of the graph
+//   shading:    reads the camera image D (sampled: any format that samples to linear values), the
+//               surface position, normal, albedo and the shadow mask (texel for pixel), the light
+//               records and the list; writes the frame (colour attachment, not read), and S and the
+//               object colour when asked (intermediates, for the conformance checks)
+//   records: one full-screen triangle
+#pragma once
+
+#include "engine/graph/builder.h"
+#include "engine/vk/pipelines.h"
+#include "engine/vk/resources.h"
+#include "passes/light_list.h"
+#include "passes/lit_surfaces.h"
+#include "passes/real_composite.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace phantom::passes {
+
+struct LightShadingInputs {
+    graph::ResourceRef cameraLinear;
+    LitSurfaceImages surfaces;  // depth unused
+    graph::ResourceRef lights;  // storage buffer of GpuLight
+    std::vector<ShadingLight> list;
+    size_t listCapacity = 0;  // the list buffer's entries (at least the list's): fixed, so culling keeps the graph's structure
+    glm::vec3 objectAmbient{0.0f};
+    RealCompositeMode mode;
+};
+
+struct LightShadingOutputs {
+    graph::ResourceRef frame;
+    std::optional<graph::ResourceRef> phantomLight;  // RGBA16F S before the clamp, alpha 1 on phantoms
+    std::optional<graph::ResourceRef> objectColor;   // RGBA16F, alpha 1 on virtual objects
+};
+
+class LightShadingPass {
+public:
+    static constexpr VkFormat kIntermediateFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+
+    LightShadingPass(const vk::Context& context, VkFormat frameFormat);
+
+    // `intermediates`: also write S and the object colour into new images of the frame's size.
+    LightShadingOutputs add(graph::GraphBuilder& graph, const LightShadingInputs& inputs, graph::ResourceRef frame,
+                            bool intermediates);
+
+private:
+    vk::Sampler sampler_;
+    vk::PipelineLayout layout_;
+    vk::Pipeline frameOnly_;
+    vk::Pipeline withIntermediates_;
+};
+
+}  // namespace phantom::passes

@@ -1,0 +1,84 @@
+// The one shading pass of the mixed-reality lighting (passes/light_shading.h, docs/lights.md): per
+// pixel, the nearest surface from passes/lit_surfaces, every light of the view's culled list with
+// its shadow-mask bit, and the composite over the linear camera pixel D:
+//   phantom:         S = clamp(sum_i E_i vis_i, 0, 1); brighten C = D + D S, darken/restore
+//                    C = D (F + (1 - F) S)
+//   virtual object:  C = albedo (ambient + sum_i E_i vis_i)
+//   nothing:         C = D (brighten), F D (darken/restore)
+// The includer defines WRITE_INTERMEDIATES to also write S (before the clamp, alpha 1 on phantoms)
+// and the object colour (alpha 1 on objects) for the conformance checks.
+#include "lights.glsl"
+
+layout(set = 0, binding = 0) uniform sampler2D cameraLinear;
+layout(set = 0, binding = 1) uniform sampler2D surfacePosition;
+layout(set = 0, binding = 2) uniform sampler2D surfaceNormal;
+layout(set = 0, binding = 3) uniform sampler2D surfaceAlbedo;
+layout(set = 0, binding = 4) uniform sampler2D shadowMask;
+layout(set = 0, binding = 5, std430) readonly buffer Lights {
+    Light lights[];
+};
+// Per entry: bits 0..23 the light's index, bits 24..31 its mask slot + 1 (0: unshadowed).
+layout(set = 0, binding = 6, std430) readonly buffer LightList {
+    uint entries[];
+};
+
+layout(push_constant) uniform Push {
+    vec4 mode;      // x: 0 brighten, 1 darken/restore; y: F
+    vec4 ambient;   // rgb: the objects' ambient irradiance / pi
+    uvec4 counts;   // x: entries in the light list
+} push;
+
+const uint kBitsPerChannel = 11u;
+
+layout(location = 0) out vec4 outColor;
+#ifdef WRITE_INTERMEDIATES
+layout(location = 1) out vec4 outPhantomLight;
+layout(location = 2) out vec4 outObjectColor;
+#endif
+
+vec3 litIrradiance(vec3 point, vec3 normal, uvec4 maskBits) {
+    vec3 sum = vec3(0.0);
+    for (uint k = 0u; k < push.counts.x; ++k) {
+        const uint entry = entries[k];
+        const uint slot = entry >> 24;
+        if (slot != 0u) {
+            const uint s = slot - 1u;
+            if (((maskBits[s / kBitsPerChannel] >> (s % kBitsPerChannel)) & 1u) == 0u) continue;
+        }
+        sum += lightIrradiance(lights[entry & 0xffffffu], point, normal);
+    }
+    return sum;
+}
+
+void main() {
+    const ivec2 pixel = ivec2(gl_FragCoord.xy);
+    const vec3 d = texelFetch(cameraLinear, pixel, 0).rgb;
+    const vec4 surface = texelFetch(surfacePosition, pixel, 0);
+    const float f = push.mode.y;
+    const bool brighten = push.mode.x < 0.5;
+    const uint kind = uint(surface.w + 0.5);
+#ifdef WRITE_INTERMEDIATES
+    outPhantomLight = vec4(0.0);
+    outObjectColor = vec4(0.0);
+#endif
+    if (kind == 0u) {
+        outColor = vec4(brighten ? d : f * d, 1.0);
+        return;
+    }
+    const vec3 n = texelFetch(surfaceNormal, pixel, 0).xyz;
+    const uvec4 maskBits = uvec4(texelFetch(shadowMask, pixel, 0));
+    const vec3 sum = litIrradiance(surface.xyz, n, maskBits);
+    if (kind == 2u) {
+        const vec3 object = texelFetch(surfaceAlbedo, pixel, 0).rgb * (push.ambient.rgb + sum);
+        outColor = vec4(object, 1.0);
+#ifdef WRITE_INTERMEDIATES
+        outObjectColor = vec4(object, 1.0);
+#endif
+        return;
+    }
+    const vec3 s = clamp(sum, 0.0, 1.0);
+    outColor = vec4(brighten ? d + d * s : d * (f + (1.0 - f) * s), 1.0);
+#ifdef WRITE_INTERMEDIATES
+    outPhantomLight = vec4(sum, 1.0);
+#endif
+}
