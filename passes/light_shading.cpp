@@ -3,6 +3,7 @@
 #include "engine/graph/execute.h"
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 
 namespace phantom::passes {
@@ -32,7 +33,7 @@ vk::GraphicsPipelineDesc shadingDesc(VkFormat frameFormat, bool intermediates) {
 }
 
 std::vector<vk::Binding> shadingBindings() {
-    std::vector<vk::Binding> bindings(5, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    std::vector<vk::Binding> bindings(4, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
     bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     return bindings;
@@ -49,16 +50,25 @@ LightShadingPass::LightShadingPass(const vk::Context& context, VkFormat frameFor
 LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadingInputs& in, ResourceRef frame,
                                           bool intermediates) {
     in.mode.validate();
-    std::vector<uint32_t> entries = encodeLightList(in.list);
-    const uint32_t count = static_cast<uint32_t>(entries.size());
-    entries.resize(std::max<size_t>({entries.size(), in.listCapacity, 1}), 0u);  // a graph's buffer is never empty
+    // The buffer's words: per object its albedo (rgb, one spare word), then the light list, with room
+    // for listCapacity entries so that culling keeps the buffer's size.
+    std::vector<uint32_t> entries;
+    for (const glm::vec3& albedo : in.objectAlbedos) {
+        for (int c = 0; c < 3; ++c) entries.push_back(std::bit_cast<uint32_t>(albedo[c]));
+        entries.push_back(0u);
+    }
+    const auto listOffset = static_cast<uint32_t>(entries.size());
+    const std::vector<uint32_t> list = encodeLightList(in.list);
+    const auto count = static_cast<uint32_t>(list.size());
+    entries.insert(entries.end(), list.begin(), list.end());
+    entries.resize(std::max<size_t>({entries.size(), listOffset + in.listCapacity, 1}), 0u);  // never empty
     const VkDeviceSize bytes = entries.size() * sizeof(uint32_t);
     if (bytes > kUpdateLimit) throw std::invalid_argument("light shading: " + std::to_string(count) + " lights in view, more than the list holds");
 
-    ResourceRef list = graph.createBuffer("light_list", {bytes});
+    ResourceRef listBuffer = graph.createBuffer("light_list", {bytes});
     graph.addPass("light_list", QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        list = pass.write(list, Access::TransferDst);
-        return [entries, id = list.id](PassContext& ctx) {
+        listBuffer = pass.write(listBuffer, Access::TransferDst);
+        return [entries, id = listBuffer.id](PassContext& ctx) {
             vkCmdUpdateBuffer(ctx.cmd, ctx.buffer(id), 0, entries.size() * sizeof(uint32_t), entries.data());
         };
     });
@@ -69,10 +79,9 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
         pass.read(in.cameraLinear, Access::SampledFragment);
         pass.read(in.surfaces.position, Access::SampledFragment);
         pass.read(in.surfaces.normal, Access::SampledFragment);
-        pass.read(in.surfaces.albedo, Access::SampledFragment);
         pass.read(in.surfaces.shadowMask, Access::SampledFragment);
         pass.read(in.lights, Access::StorageReadGraphics);
-        pass.read(list, Access::StorageReadGraphics);
+        pass.read(listBuffer, Access::StorageReadGraphics);
         out.frame = pass.write(frame, Access::ColorAttachment, LoadOp::DontCare);
         if (intermediates) {
             const ImageDesc desc{kIntermediateFormat, frameSize.width, frameSize.height, 1, frameSize.perView};
@@ -82,11 +91,10 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
                                          LoadOp::DontCare);
         }
         const Push push{glm::vec4(in.mode.kind == RealCompositeMode::Kind::Brighten ? 0.0f : 1.0f, in.mode.ambient, 0.0f, 0.0f),
-                        glm::vec4(in.objectAmbient, 0.0f), glm::uvec4(count, 0, 0, 0)};
+                        glm::vec4(in.objectAmbient, 0.0f), glm::uvec4(count, listOffset, 0, 0)};
         const VkPipeline pipeline = intermediates ? withIntermediates_.handle() : frameOnly_.handle();
         return [this, push, pipeline, d = in.cameraLinear.id, p = in.surfaces.position.id, n = in.surfaces.normal.id,
-                a = in.surfaces.albedo.id, m = in.surfaces.shadowMask.id, l = in.lights.id,
-                listId = list.id](PassContext& ctx) {
+                m = in.surfaces.shadowMask.id, l = in.lights.id, listId = listBuffer.id](PassContext& ctx) {
             const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
             const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -94,10 +102,9 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
                 .image(0, sampled, ctx.view(d), read, sampler_.handle())
                 .image(1, sampled, ctx.view(p), read, sampler_.handle())
                 .image(2, sampled, ctx.view(n), read, sampler_.handle())
-                .image(3, sampled, ctx.view(a), read, sampler_.handle())
-                .image(4, sampled, ctx.view(m), read, sampler_.handle())
-                .buffer(5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(l))
-                .buffer(6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(listId))
+                .image(3, sampled, ctx.view(m), read, sampler_.handle())
+                .buffer(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(l))
+                .buffer(5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(listId))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             vkCmdDraw(ctx.cmd, 3, 1, 0, 0);

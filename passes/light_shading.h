@@ -3,9 +3,10 @@
 // the view's culled list (shadow-casting ones through their bit of the shadow mask) and writes the
 // composite: brighten or darken/restore for the real pixels, the lit virtual objects over them. An
 // unshadowed light costs a loop iteration, not a pass.
-//   light list: a small pass writes the list (vkCmdUpdateBuffer) into a buffer of the graph
+//   light list: a small pass writes the objects' albedos and the list (vkCmdUpdateBuffer) into a
+//               buffer of the graph
 //   shading:    reads the camera image D (sampled: any format that samples to linear values), the
-//               surface position, normal, albedo and the shadow mask (texel for pixel), the light
+//               surface position, normal and the shadow mask (texel for pixel), the light
 //               records and the list; writes the frame (colour attachment, not read), and S and the
 //               object colour when asked (intermediates, for the conformance checks)
 //   records: one full-screen triangle
@@ -32,6 +33,7 @@ struct LightShadingInputs {
     std::vector<ShadingLight> list;
     size_t listCapacity = 0;  // the list buffer's entries (at least the list's): fixed, so culling keeps the graph's structure
     glm::vec3 objectAmbient{0.0f};
+    std::vector<glm::vec3> objectAlbedos;  // by the object index lit_surfaces stored
     RealCompositeMode mode;
 };
 

@@ -32,22 +32,24 @@ struct LitMesh {
 struct LitSurfacePush {
     glm::mat4 clipFromModel;
     glm::vec4 worldFromModelRows[3];
-    glm::vec4 material;  // rgb: albedo (phantoms: 1), w: the surface kind (kLitPhantom or kLitObject)
+    glm::vec4 material;  // w: the surface kind (kLitPhantom, or kLitFirstObject + the object's index)
 };
 static_assert(sizeof(LitSurfacePush) == 128, "lit_surface push block");
 
-// The surface kind lit_surface.frag stores in the position's w (0 where nothing was drawn).
+// The surface kind lit_surface.frag stores in the position's w (0 where nothing was drawn); the
+// shading pass finds an object's albedo by its index.
 constexpr float kLitPhantom = 1.0f;
-constexpr float kLitObject = 2.0f;
+constexpr float kLitFirstObject = 2.0f;
 
 inline void recordLitMeshes(const graph::PassContext& ctx, const vk::PipelineLayout& layout,
                             const std::vector<LitMesh>& meshes, const glm::mat4& clipFromWorld, bool phantoms) {
-    for (const LitMesh& mesh : meshes) {
+    for (size_t m = 0; m < meshes.size(); ++m) {
+        const LitMesh& mesh = meshes[m];
         LitSurfacePush push{};
         push.clipFromModel = clipFromWorld * mesh.worldFromModel;
         const glm::mat4 rows = glm::transpose(mesh.worldFromModel);
         for (int r = 0; r < 3; ++r) push.worldFromModelRows[r] = rows[r];
-        push.material = phantoms ? glm::vec4(1.0f, 1.0f, 1.0f, kLitPhantom) : glm::vec4(mesh.baseColor, kLitObject);
+        push.material = glm::vec4(0.0f, 0.0f, 0.0f, phantoms ? kLitPhantom : kLitFirstObject + float(m));
         vkCmdPushConstants(ctx.cmd, layout.handle(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(push), &push);
         VkBuffer buffer = ctx.buffer(mesh.vertices.id);

@@ -13,8 +13,7 @@ vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthStencilFormat, VkFormat shado
     desc.vertexShader = "lit_surface.vert";
     desc.fragmentShader = "lit_surface.frag";
     desc.vertexInput = {sizeof(LitVertex), {VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT}};
-    desc.colorFormats = {LitSurfacesPass::kPositionFormat, LitSurfacesPass::kNormalFormat,
-                         LitSurfacesPass::kAlbedoFormat, shadowMaskFormat};
+    desc.colorFormats = {LitSurfacesPass::kPositionFormat, LitSurfacesPass::kNormalFormat, shadowMaskFormat};
     desc.depthFormat = desc.stencilFormat = depthStencilFormat;
     desc.depthTest = true;
     desc.depthWrite = true;
@@ -48,7 +47,6 @@ LitSurfaceImages LitSurfacesPass::add(GraphBuilder& graph, const LitSurfaceImage
         out.depthStencil = pass.write(images.depthStencil, Access::DepthStencilAttachment, LoadOp::Clear, far);
         out.position = pass.write(images.position, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         out.normal = pass.write(images.normal, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
-        out.albedo = pass.write(images.albedo, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         out.shadowMask = pass.write(images.shadowMask, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         return [this, phantoms, objects, clipFromWorld](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());

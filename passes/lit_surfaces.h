@@ -2,9 +2,9 @@
 // the shadow volumes are tested against, and per pixel what the shading pass needs of the nearest
 // surface. Objects are drawn after the phantoms with less-or-equal, so an object wins a depth tie.
 //   writes: depth-stencil (cleared to the far plane, stencil 0), and colour attachments, cleared:
-//           position (RGBA32F: world xyz, w the kind: 0 nothing, 1 phantom, 2 virtual object),
-//           normal (RGBA16F: unit world normal, 0 when undefined), albedo (RGBA16F; phantoms 1),
-//           the shadow mask (cleared to 0: no light's bit set)
+//           position (RGBA32F: world xyz, w the kind: 0 nothing, 1 phantom, 2 + k virtual object
+//           k), normal (RGBA16F: unit world normal, 0 when undefined), the shadow mask (cleared to
+//           0: no light's bit set). The objects' albedos reach the shading pass by index, not per pixel.
 //   records: one draw per phantom, then one per object
 #pragma once
 
@@ -20,7 +20,6 @@ struct LitSurfaceImages {
     graph::ResourceRef depthStencil;
     graph::ResourceRef position;
     graph::ResourceRef normal;
-    graph::ResourceRef albedo;
     graph::ResourceRef shadowMask;
 };
 
@@ -28,7 +27,6 @@ class LitSurfacesPass {
 public:
     static constexpr VkFormat kPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
     static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-    static constexpr VkFormat kAlbedoFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
     LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat);
 

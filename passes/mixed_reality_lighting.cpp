@@ -71,7 +71,6 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
     LitSurfaceImages surfaces{image("lighting_depth_stencil", depthStencilFormat_),
                               image("surface_position", LitSurfacesPass::kPositionFormat),
                               image("surface_normal", LitSurfacesPass::kNormalFormat),
-                              image("surface_albedo", LitSurfacesPass::kAlbedoFormat),
                               image("shadow_mask", ShadowMaskBitsPass::kMaskFormat)};
     surfaces = surfaces_.add(graph, surfaces, frame.phantoms, frame.objects, frame.clipFromWorld);
 
@@ -103,6 +102,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
     shading.surfaces = surfaces;
     shading.lights = frame.lightBuffer;
     shading.objectAmbient = frame.objectAmbient;
+    for (const LitMesh& object : frame.objects) shading.objectAlbedos.push_back(object.baseColor);
     shading.mode = frame.mode;
     shading.listCapacity = lightCount;
     const LightShadingOutputs shaded = shading_.add(graph, shading, frame.frame, frame.intermediates);

@@ -8,7 +8,7 @@ layout(location = 1) in vec3 normal;
 layout(push_constant) uniform Push {
     mat4 clipFromModel;
     vec4 worldFromModelRows[3];
-    vec4 material;  // rgb: albedo, w: surface kind
+    vec4 material;  // w: surface kind
 } push;
 
 layout(location = 0) out vec3 worldPosition;

@@ -12,20 +12,20 @@
 layout(set = 0, binding = 0) uniform sampler2D cameraLinear;
 layout(set = 0, binding = 1) uniform sampler2D surfacePosition;
 layout(set = 0, binding = 2) uniform sampler2D surfaceNormal;
-layout(set = 0, binding = 3) uniform sampler2D surfaceAlbedo;
-layout(set = 0, binding = 4) uniform sampler2D shadowMask;
-layout(set = 0, binding = 5, std430) readonly buffer Lights {
+layout(set = 0, binding = 3) uniform sampler2D shadowMask;
+layout(set = 0, binding = 4, std430) readonly buffer Lights {
     Light lights[];
 };
-// Per entry: bits 0..23 the light's index, bits 24..31 its mask slot + 1 (0: unshadowed).
-layout(set = 0, binding = 6, std430) readonly buffer LightList {
-    uint entries[];
+// Words: per virtual object its albedo (3 floats' bits, one spare word), then from counts.y the light
+// list, per entry bits 0..23 the light's index, bits 24..31 its mask slot + 1 (0: unshadowed).
+layout(set = 0, binding = 5, std430) readonly buffer LightList {
+    uint words[];
 };
 
 layout(push_constant) uniform Push {
     vec4 mode;      // x: 0 brighten, 1 darken/restore; y: F
     vec4 ambient;   // rgb: the objects' ambient irradiance / pi
-    uvec4 counts;   // x: entries in the light list
+    uvec4 counts;   // x: entries in the light list, y: the word where the list starts
 } push;
 
 const uint kBitsPerChannel = 11u;
@@ -39,13 +39,18 @@ layout(location = 2) out vec4 outObjectColor;
 vec3 litIrradiance(vec3 point, vec3 normal, uvec4 maskBits) {
     vec3 sum = vec3(0.0);
     for (uint k = 0u; k < push.counts.x; ++k) {
-        const uint entry = entries[k];
+        const uint entry = words[push.counts.y + k];
         const uint slot = entry >> 24;
         if (slot != 0u) {
             const uint s = slot - 1u;
             if (((maskBits[s / kBitsPerChannel] >> (s % kBitsPerChannel)) & 1u) == 0u) continue;
         }
-        sum += lightIrradiance(lights[entry & 0xffffffu], point, normal);
+        const Light light = lights[entry & 0xffffffu];
+        // Beyond its range a light's window is exactly 0: skipping it changes nothing.
+        const vec3 toLight = light.position.xyz - point;
+        if (light.color.w > 0.0 && uint(light.cone.z) != kLightDirectional &&
+            dot(toLight, toLight) >= light.color.w * light.color.w) continue;
+        sum += lightIrradiance(light, point, normal);
     }
     return sum;
 }
@@ -68,8 +73,10 @@ void main() {
     const vec3 n = texelFetch(surfaceNormal, pixel, 0).xyz;
     const uvec4 maskBits = uvec4(texelFetch(shadowMask, pixel, 0));
     const vec3 sum = litIrradiance(surface.xyz, n, maskBits);
-    if (kind == 2u) {
-        const vec3 object = texelFetch(surfaceAlbedo, pixel, 0).rgb * (push.ambient.rgb + sum);
+    if (kind >= 2u) {
+        const uint a = 4u * (kind - 2u);
+        const vec3 albedo = uintBitsToFloat(uvec3(words[a], words[a + 1u], words[a + 2u]));
+        const vec3 object = albedo * (push.ambient.rgb + sum);
         outColor = vec4(object, 1.0);
 #ifdef WRITE_INTERMEDIATES
         outObjectColor = vec4(object, 1.0);
