@@ -317,21 +317,21 @@ int main(int argc, char** argv) {
                     "passes/mixed_reality_lighting (surfaces once, shadow volumes into mask bits, one shading pass). GPU frame: the sum of "
                     "the per-pass timestamps, median of %d frames (%d in flight) after %d warm-up frames.\n\n",
                     context.deviceName().c_str(), kMeasuredFrames, kFramesInFlight, kWarmupFrames);
-        std::printf("## Shadow-casting lights\n\n| lights (all shadowed) | 640x480 GPU frame ms | 1280x720 GPU frame ms |\n"
-                    "|---|---|---|\n");
-        for (uint32_t lights : {1u, 2u, 4u, 8u, 16u}) {
-            const Figures small = measure(context, {lights, std::numeric_limits<size_t>::max(), 640, 480, false});
-            const Figures large = measure(context, {lights, std::numeric_limits<size_t>::max(), 1280, 720, false});
-            std::printf("| %u | %.3f | %.3f |\n", lights, small.frameMs, large.frameMs);
-            std::fflush(stdout);
-        }
-        std::printf("\n## One shading pass: N lights of which 2 cast shadows (640x480)\n\n"
+        std::printf("## One shading pass: N lights of which 2 cast shadows (640x480)\n\n"
                     "| lights | GPU frame ms | passes (incl. readback) | ratio to 2 lights |\n|---|---|---|---|\n");
         double twoLights = 0;
         for (uint32_t lights : {2u, 16u, 64u}) {
             const Figures f = measure(context, {lights, 2, 640, 480, false});
             if (lights == 2) twoLights = f.frameMs;
             std::printf("| %u | %.3f | %zu | %.2f |\n", lights, f.frameMs, f.passes, f.frameMs / twoLights);
+            std::fflush(stdout);
+        }
+        std::printf("\n## Shadow-casting lights\n\n| lights (all shadowed) | 640x480 GPU frame ms | 1280x720 GPU frame ms |\n"
+                    "|---|---|---|\n");
+        for (uint32_t lights : {1u, 2u, 4u, 8u, 16u}) {
+            const Figures small = measure(context, {lights, std::numeric_limits<size_t>::max(), 640, 480, false});
+            const Figures large = measure(context, {lights, std::numeric_limits<size_t>::max(), 1280, 720, false});
+            std::printf("| %u | %.3f | %.3f |\n", lights, small.frameMs, large.frameMs);
             std::fflush(stdout);
         }
         std::printf("\n## Shadow budget: 8 lights, N of them shadowed (320x240), against the Embree reference with all "

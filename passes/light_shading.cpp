@@ -34,7 +34,7 @@ vk::GraphicsPipelineDesc shadingDesc(VkFormat frameFormat, bool intermediates) {
 
 std::vector<vk::Binding> shadingBindings() {
     std::vector<vk::Binding> bindings(4, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
-    bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    bindings.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     return bindings;
 }
@@ -45,7 +45,13 @@ LightShadingPass::LightShadingPass(const vk::Context& context, VkFormat frameFor
     : sampler_(context, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, "light_shading.sampler"),
       layout_(context, shadingBindings(), sizeof(Push), VK_SHADER_STAGE_FRAGMENT_BIT, "light_shading.layout"),
       frameOnly_(context, layout_, shadingDesc(frameFormat, false), "light_shading"),
-      withIntermediates_(context, layout_, shadingDesc(frameFormat, true), "light_shading.intermediates") {}
+      withIntermediates_(context, layout_, shadingDesc(frameFormat, true), "light_shading.intermediates"),
+      gatherLayout_(context,
+                    {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
+                    sizeof(glm::uvec4), VK_SHADER_STAGE_COMPUTE_BIT, "light_gather.layout"),
+      gather_(context, gatherLayout_, "light_gather.comp", "light_gather") {}
 
 LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadingInputs& in, ResourceRef frame,
                                           bool intermediates) {
@@ -63,6 +69,10 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
     entries.insert(entries.end(), list.begin(), list.end());
     entries.resize(std::max<size_t>({entries.size(), listOffset + in.listCapacity, 1}), 0u);  // never empty
     const VkDeviceSize bytes = entries.size() * sizeof(uint32_t);
+    if (std::max(in.list.size(), in.listCapacity) > kMaxLights) {
+        throw std::invalid_argument("light shading: " + std::to_string(std::max(in.list.size(), in.listCapacity)) +
+                                    " lights, more than the " + std::to_string(kMaxLights) + " one shading pass takes");
+    }
     if (bytes > kUpdateLimit) throw std::invalid_argument("light shading: " + std::to_string(count) + " lights in view, more than the list holds");
 
     ResourceRef listBuffer = graph.createBuffer("light_list", {bytes});
@@ -73,6 +83,24 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
         };
     });
 
+    ResourceRef gathered = graph.createBuffer("shaded_lights", {kMaxLights * sizeof(GpuLight)});
+    graph.addPass("light_gather", QueueClass::Compute, false, [&](PassBuilder& pass) {
+        pass.read(in.lights, Access::StorageReadCompute);
+        pass.read(listBuffer, Access::StorageReadCompute);
+        gathered = pass.write(gathered, Access::StorageWriteCompute);
+        const glm::uvec4 push(count, listOffset, 0, 0);
+        return [this, push, l = in.lights.id, listId = listBuffer.id, g = gathered.id](PassContext& ctx) {
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gather_.handle());
+            vk::DescriptorPush()
+                .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(l))
+                .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(listId))
+                .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(g))
+                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gatherLayout_);
+            vkCmdPushConstants(ctx.cmd, gatherLayout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+            vkCmdDispatch(ctx.cmd, std::max(1u, (push.x + 63) / 64), 1, 1);
+        };
+    });
+
     const ImageDesc frameSize = graph.decl().resources.at(frame.id).image;
     LightShadingOutputs out;
     graph.addPass("light_shading", QueueClass::Graphics, false, [&](PassBuilder& pass) {
@@ -80,7 +108,7 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
         pass.read(in.surfaces.position, Access::SampledFragment);
         pass.read(in.surfaces.normal, Access::SampledFragment);
         pass.read(in.surfaces.shadowMask, Access::SampledFragment);
-        pass.read(in.lights, Access::StorageReadGraphics);
+        pass.read(gathered, Access::UniformGraphics);
         pass.read(listBuffer, Access::StorageReadGraphics);
         out.frame = pass.write(frame, Access::ColorAttachment, LoadOp::DontCare);
         if (intermediates) {
@@ -94,7 +122,7 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
                         glm::vec4(in.objectAmbient, 0.0f), glm::uvec4(count, listOffset, 0, 0)};
         const VkPipeline pipeline = intermediates ? withIntermediates_.handle() : frameOnly_.handle();
         return [this, push, pipeline, d = in.cameraLinear.id, p = in.surfaces.position.id, n = in.surfaces.normal.id,
-                m = in.surfaces.shadowMask.id, l = in.lights.id, listId = listBuffer.id](PassContext& ctx) {
+                m = in.surfaces.shadowMask.id, g = gathered.id, listId = listBuffer.id](PassContext& ctx) {
             const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
             const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -103,7 +131,7 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
                 .image(1, sampled, ctx.view(p), read, sampler_.handle())
                 .image(2, sampled, ctx.view(n), read, sampler_.handle())
                 .image(3, sampled, ctx.view(m), read, sampler_.handle())
-                .buffer(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(l))
+                .buffer(4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, ctx.buffer(g))
                 .buffer(5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(listId))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);

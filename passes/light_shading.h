@@ -5,6 +5,8 @@
 // unshadowed light costs a loop iteration, not a pass.
 //   light list: a small pass writes the objects' albedos and the list (vkCmdUpdateBuffer) into a
 //               buffer of the graph
+//   gather:     a compute pass copies the listed lights, in list order with their mask slots, into
+//               a uniform buffer (at most kMaxLights), which the shading loop reads at its counter
 //   shading:    reads the camera image D (sampled: any format that samples to linear values), the
 //               surface position, normal and the shadow mask (texel for pixel), the light
 //               records and the list; writes the frame (colour attachment, not read), and S and the
@@ -46,10 +48,12 @@ struct LightShadingOutputs {
 class LightShadingPass {
 public:
     static constexpr VkFormat kIntermediateFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+    static constexpr size_t kMaxLights = 256;  // light_shading.glsl: 16 KiB, the uniform range every device allows
 
     LightShadingPass(const vk::Context& context, VkFormat frameFormat);
 
     // `intermediates`: also write S and the object colour into new images of the frame's size.
+    // Throws std::invalid_argument when the list may hold more than kMaxLights lights.
     LightShadingOutputs add(graph::GraphBuilder& graph, const LightShadingInputs& inputs, graph::ResourceRef frame,
                             bool intermediates);
 
@@ -58,6 +62,8 @@ private:
     vk::PipelineLayout layout_;
     vk::Pipeline frameOnly_;
     vk::Pipeline withIntermediates_;
+    vk::PipelineLayout gatherLayout_;
+    vk::Pipeline gather_;
 };
 
 }  // namespace phantom::passes

@@ -9,15 +9,17 @@
 // and the object colour (alpha 1 on objects) for the conformance checks.
 #include "lights.glsl"
 
+const uint kMaxShadedLights = 256u;  // 16 KiB, the uniform buffer range every device allows
+
 layout(set = 0, binding = 0) uniform sampler2D cameraLinear;
 layout(set = 0, binding = 1) uniform sampler2D surfacePosition;
 layout(set = 0, binding = 2) uniform sampler2D surfaceNormal;
 layout(set = 0, binding = 3) uniform sampler2D shadowMask;
-layout(set = 0, binding = 4, std430) readonly buffer Lights {
-    Light lights[];
+// The listed lights in list order (light_gather.comp), cone.w: the mask slot + 1 (0: unshadowed).
+layout(set = 0, binding = 4, std140) uniform GatheredLights {
+    Light lights[kMaxShadedLights];
 };
-// Words: per virtual object its albedo (3 floats' bits, one spare word), then from counts.y the light
-// list, per entry bits 0..23 the light's index, bits 24..31 its mask slot + 1 (0: unshadowed).
+// Words: per virtual object its albedo (3 floats' bits, one spare word), then the light list.
 layout(set = 0, binding = 5, std430) readonly buffer LightList {
     uint words[];
 };
@@ -25,7 +27,7 @@ layout(set = 0, binding = 5, std430) readonly buffer LightList {
 layout(push_constant) uniform Push {
     vec4 mode;      // x: 0 brighten, 1 darken/restore; y: F
     vec4 ambient;   // rgb: the objects' ambient irradiance / pi
-    uvec4 counts;   // x: entries in the light list, y: the word where the list starts
+    uvec4 counts;   // x: listed lights
 } push;
 
 const uint kBitsPerChannel = 11u;
@@ -39,13 +41,12 @@ layout(location = 2) out vec4 outObjectColor;
 vec3 litIrradiance(vec3 point, vec3 normal, uvec4 maskBits) {
     vec3 sum = vec3(0.0);
     for (uint k = 0u; k < push.counts.x; ++k) {
-        const uint entry = words[push.counts.y + k];
-        const uint slot = entry >> 24;
+        const Light light = lights[k];
+        const uint slot = uint(light.cone.w);
         if (slot != 0u) {
             const uint s = slot - 1u;
             if (((maskBits[s / kBitsPerChannel] >> (s % kBitsPerChannel)) & 1u) == 0u) continue;
         }
-        const Light light = lights[entry & 0xffffffu];
         // Beyond its range a light's window is exactly 0: skipping it changes nothing.
         const vec3 toLight = light.position.xyz - point;
         if (light.color.w > 0.0 && uint(light.cone.z) != kLightDirectional &&
