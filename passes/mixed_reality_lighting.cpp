@@ -28,6 +28,7 @@ MixedRealityLighting::MixedRealityLighting(const vk::Context& context, VkFormat 
     : depthStencilFormat_(depthStencilFormat),
       surfaces_(context, depthStencilFormat, ShadowMaskBitsPass::kMaskFormat),
       silhouettes_(context),
+      stencil_(context, depthStencilFormat),
       maskBits_(context, depthStencilFormat),
       shading_(context, frameFormat) {}
 
@@ -89,11 +90,10 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
                                                    *occluder.occluder, light, occluder.worldFromModel,
                                                    mode == StencilMode::ZFail));
             }
-            const ShadowMaskBitsPass::Written written =
-                maskBits_.add(graph, name, surfaces.depthStencil, surfaces.shadowMask, volumes, frame.clipFromWorld,
-                              mode, out.culled[i] ? PixelRect{} : lightScissor(frame.view, light), slot);
-            surfaces.depthStencil = written.depthStencil;
-            surfaces.shadowMask = written.mask;
+            const PixelRect scissor = out.culled[i] ? PixelRect{} : lightScissor(frame.view, light);
+            surfaces.depthStencil = stencil_.add(graph, name, surfaces.depthStencil, volumes, frame.clipFromWorld, mode,
+                                                 scissor, true);
+            surfaces.shadowMask = maskBits_.add(graph, name, surfaces.depthStencil, surfaces.shadowMask, scissor, slot);
             listed.maskSlot = slot++;
         }
         if (!out.culled[i]) shading.list.push_back(listed);

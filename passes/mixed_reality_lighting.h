@@ -2,8 +2,8 @@
 // "Illumination of real pixels" and "Stencil shadow volumes"), added to a graph as one recipe:
 //   1. lit_surfaces: phantoms and virtual objects drawn once (depth, and per pixel the nearest
 //      surface's position and kind, normal, albedo), the shadow mask cleared
-//   2. per shadow-casting light: its silhouettes, then one pass that counts its volumes into the
-//      stencil and resolves the count into the light's bit of the shadow mask, inside its scissor
+//   2. per shadow-casting light: its silhouettes, its volumes counted into the stencil, and the
+//      count resolved into the light's bit of the shadow mask, inside its scissor
 //   3. the light list (the lights that reach the view, culled on the CPU) and the one shading pass:
 //      every listed light with its mask bit, and the composite (brighten or darken/restore) into
 //      the frame; an unshadowed light costs no pass
@@ -76,6 +76,7 @@ private:
     VkFormat depthStencilFormat_;
     LitSurfacesPass surfaces_;
     ShadowSilhouettePass silhouettes_;
+    ShadowVolumeStencilPass stencil_;
     ShadowMaskBitsPass maskBits_;
     LightShadingPass shading_;
 };

@@ -1,7 +1,8 @@
-// One shadow-casting light's stencil shadow volumes, resolved into that light's own bit of the
-// frame's shadow mask (issue 9, point 4), in one render pass inside the light's scissor: the stencil
-// is cleared, the volumes counted (z-pass or z-fail, as ShadowVolumeStencilPass), then a full-screen
-// triangle with the stencil test "count == 0" adds the light's bit where the pixel is lit.
+// One shadow-casting light's stencil count (after ShadowVolumeStencilPass drew its volumes) resolved
+// into that light's own bit of the frame's shadow mask (issue 9, point 4): a full-screen triangle
+// inside the light's scissor, stencil test "count == 0", adds the light's bit where the pixel is
+// lit. A pass of its own: drawing the volumes with the mask bound as a colour attachment (writes
+// masked off) made lavapipe's volume fill half again as slow.
 //
 // The mask is RGBA16F with additive blending, which every device must support for that format (no
 // logicOp, no storage image, no optional feature): each channel holds 11 lights as the sum of
@@ -9,19 +10,15 @@
 // sum is an integer below 2048 that half floats hold exactly. Slot s (0-based) is bit s % 11 of
 // channel s / 11; the shading pass reads uint(channel). Outside the scissor the bit stays 0, which
 // is right: the light's range window is exactly 0 there.
-//   reads:  each volume's vertices (vertex buffer) and draw command (indirect buffer); depth (test)
-//   writes: the stencil (cleared), the mask (loaded; blended)
-//   records: one vkCmdDrawIndirect per volume, one full-screen triangle
+//   reads:  the stencil (depth-stencil read only)
+//   writes: the mask (loaded; blended)
+//   records: one full-screen triangle
 #pragma once
 
 #include "engine/graph/builder.h"
 #include "engine/vk/pipelines.h"
-#include "passes/shadow_silhouette.h"
 #include "passes/shadow_volume_choice.h"
 
-#include <glm/glm.hpp>
-
-#include <span>
 #include <string>
 
 namespace phantom::passes {
@@ -34,19 +31,12 @@ public:
 
     ShadowMaskBitsPass(const vk::Context& context, VkFormat depthStencilFormat);
 
-    struct Written {
-        graph::ResourceRef depthStencil;
-        graph::ResourceRef mask;
-    };
     // Throws std::invalid_argument when `slot` is not below kSlots.
-    Written add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
-                graph::ResourceRef mask, std::span<const ShadowVolume> volumes, const glm::mat4& clipFromWorld,
-                StencilMode mode, const PixelRect& scissor, uint32_t slot);
+    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
+                           graph::ResourceRef mask, const PixelRect& scissor, uint32_t slot);
 
 private:
     vk::PipelineLayout layout_;
-    vk::Pipeline zPass_;
-    vk::Pipeline zFail_;
     vk::Pipeline resolve_;
 };
 

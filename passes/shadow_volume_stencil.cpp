@@ -15,15 +15,13 @@ struct Push {  // positions.vert's block
     glm::vec4 color;
 };
 
-}  // namespace
-
 bool supportsDepthClamp(const vk::Context& context) {
     VkPhysicalDeviceFeatures features;
     vkGetPhysicalDeviceFeatures(context.physicalDevice(), &features);
     return features.depthClamp == VK_TRUE;
 }
 
-vk::GraphicsPipelineDesc shadowVolumeDesc(VkFormat format, StencilMode mode, bool depthClamp) {
+vk::GraphicsPipelineDesc volumeDesc(VkFormat format, StencilMode mode, bool depthClamp) {
     vk::GraphicsPipelineDesc desc;
     desc.vertexShader = "positions.vert";
     desc.vertexInput = {sizeof(glm::vec4), {VK_FORMAT_R32G32B32A32_SFLOAT}};
@@ -46,11 +44,13 @@ vk::GraphicsPipelineDesc shadowVolumeDesc(VkFormat format, StencilMode mode, boo
     return desc;
 }
 
+}  // namespace
+
 ShadowVolumeStencilPass::ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat)
     : depthClamp_(supportsDepthClamp(context)),
       layout_(context, {}, sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "shadow_volume_stencil.layout"),
-      zPass_(context, layout_, shadowVolumeDesc(depthStencilFormat, StencilMode::ZPass, false), "shadow_volume_zpass"),
-      zFail_(context, layout_, shadowVolumeDesc(depthStencilFormat, StencilMode::ZFail, depthClamp_), "shadow_volume_zfail") {}
+      zPass_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZPass, false), "shadow_volume_zpass"),
+      zFail_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZFail, depthClamp_), "shadow_volume_zfail") {}
 
 ResourceRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil,
                                          std::span<const ShadowVolume> volumes, const glm::mat4& clipFromWorld,

@@ -24,11 +24,6 @@
 
 namespace phantom::passes {
 
-// The volume draw's pipeline state (positions.vert, both faces, wrapping counts, depth read only),
-// for the passes that draw volumes with attachments of their own.
-vk::GraphicsPipelineDesc shadowVolumeDesc(VkFormat depthStencilFormat, StencilMode mode, bool depthClamp);
-bool supportsDepthClamp(const vk::Context& context);
-
 class ShadowVolumeStencilPass {
 public:
     ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat);
