@@ -1,0 +1,57 @@
+#include "passes/shadow_mask_bits.h"
+
+#include "engine/graph/execute.h"
+
+#include <glm/vec4.hpp>
+
+#include <stdexcept>
+
+namespace phantom::passes {
+
+using namespace phantom::graph;
+
+namespace {
+
+vk::GraphicsPipelineDesc resolveDesc(VkFormat depthStencilFormat) {
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "fullscreen.vert";
+    desc.fragmentShader = "shadow_mask_bit.frag";
+    desc.colorFormats = {ShadowMaskBitsPass::kMaskFormat};
+    desc.blend = vk::GraphicsPipelineDesc::Blend::Additive;
+    desc.depthFormat = desc.stencilFormat = depthStencilFormat;
+    desc.stencilTest = true;
+    desc.stencilFront = {VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_COMPARE_OP_EQUAL, 0xff, 0, 0};
+    desc.stencilBack = desc.stencilFront;
+    return desc;
+}
+
+}  // namespace
+
+ShadowMaskBitsPass::ShadowMaskBitsPass(const vk::Context& context, VkFormat depthStencilFormat)
+    : layout_(context, {}, sizeof(glm::vec4), VK_SHADER_STAGE_FRAGMENT_BIT, "shadow_mask_bits.layout"),
+      resolve_(context, layout_, resolveDesc(depthStencilFormat), "shadow_mask_bits") {}
+
+ResourceRef ShadowMaskBitsPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil,
+                                    ResourceRef mask, const PixelRect& scissor, uint32_t slot) {
+    if (slot >= kSlots) {
+        throw std::invalid_argument("shadow mask: slot " + std::to_string(slot) + " of light '" + name +
+                                    "' is past the mask's " + std::to_string(kSlots));
+    }
+    graph.addPass("shadow_mask_bits." + name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
+        pass.read(depthStencil, Access::DepthRead);
+        mask = pass.write(mask, Access::ColorAttachment, LoadOp::Load);
+        glm::vec4 bit(0.0f);
+        bit[int(slot / kBitsPerChannel)] = float(1u << (slot % kBitsPerChannel));
+        return [this, scissor, bit](PassContext& ctx) {
+            if (scissor.empty()) return;
+            const VkRect2D rect{{scissor.x, scissor.y}, {scissor.width, scissor.height}};
+            vkCmdSetScissor(ctx.cmd, 0, 1, &rect);
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_.handle());
+            vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(bit), &bit);
+            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+        };
+    });
+    return mask;
+}
+
+}  // namespace phantom::passes
