@@ -1,5 +1,6 @@
 add_library(phantom_app_common STATIC
   common/cli.cpp
+  common/frame_bounds.cpp
   common/png.cpp)
 target_include_directories(phantom_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk phantom_io PRIVATE PkgConfig::STB)
@@ -7,7 +8,8 @@ target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk phantom_
 add_library(phantom_hmd_lib STATIC
   phantom-hmd/demo_frame.cpp
   phantom-hmd/output_slots.cpp
-  phantom-hmd/run_stats.cpp)
+  phantom-hmd/run_stats.cpp
+  phantom-hmd/stop_signal.cpp)
 target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json)
 
 # The scene runtime: capture, tracking, and the scene's frame (OpenCV and the engine's loaders).

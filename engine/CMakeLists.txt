@@ -40,6 +40,7 @@ if(NOT PHANTOM_CORE_ONLY)
     sh/lighting_order.cpp
     sh/probe.cpp
     sh/probe_io.cpp
+    sh/probe_io_radiance.cpp
     sh/quadrature.cpp
     sh/rotation.cpp)
   target_include_directories(phantom_sh PUBLIC ${PROJECT_SOURCE_DIR})
@@ -57,7 +58,7 @@ endif()
 
 if(NOT PHANTOM_CORE_ONLY)
   # Meshes from files (assimp) and the Embree bake of SH transfer.
-  add_library(phantom_scene STATIC scene/mesh.cpp scene/mesh_topology.cpp scene/shadow_caster.cpp)
+  add_library(phantom_scene STATIC scene/mesh.cpp scene/mesh_topology.cpp scene/ply_bounds.cpp scene/shadow_caster.cpp)
   target_include_directories(phantom_scene PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_scene PUBLIC glm::glm PRIVATE assimp::assimp)
 

@@ -125,3 +125,16 @@ add_executable(phantom_lighting_tests lighting/light_budget_test.cpp lighting/li
 target_include_directories(phantom_lighting_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_lighting_tests PRIVATE phantom_reference glm::glm GTest::gtest_main)
 gtest_discover_tests(phantom_lighting_tests DISCOVERY_TIMEOUT 60)
+
+# Issue 14's bad inputs, each given to the real program: exit 1 or 2, the input and the problem
+# named on stderr, no output left, no hang (each run under `timeout`); and SIGINT/SIGTERM ending a
+# run whole.
+add_executable(phantom_bad_input_tests apps/bad_input_test.cpp apps/hmd_signal_test.cpp)
+target_include_directories(phantom_bad_input_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_bad_input_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+target_compile_definitions(phantom_bad_input_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
+  PHANTOM_CONFORMANCE_PATH="$<TARGET_FILE:phantom-conformance>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_bad_input_tests phantom-hmd phantom-bake phantom-trace phantom-conformance)
+gtest_discover_tests(phantom_bad_input_tests DISCOVERY_TIMEOUT 60)

@@ -21,6 +21,14 @@ struct DeviceOptions {
 
 void addDeviceOptions(CLI::App& app, DeviceOptions& options);
 
+// A number in [low, high] (or (low, high] with lowExclusive): refuses NaN and infinity too, which
+// CLI11's ranges let through, and states the bounds in a few digits.
+CLI::Validator numberIn(double low, double high, bool lowExclusive = false);
+
+// Throws CLI::ValidationError (exit 2) when an output file's name is a directory, before any work
+// is done, so that a long run does not end in an unwritable file.
+void checkOutputFile(const std::string& option, const std::string& path);
+
 // The program's Vulkan context options: --device, and validation from --validate or PHANTOM_VALIDATE=1.
 vk::ContextOptions contextOptions(const DeviceOptions& options, const std::string& applicationName);
 // Prints the device a run is on, and whether validation is on.

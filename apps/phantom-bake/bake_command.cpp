@@ -1,5 +1,7 @@
 #include "apps/phantom-bake/bake_command.h"
 
+#include "apps/common/cli.h"
+
 #include "engine/bake/transfer_bake.h"
 #include "engine/bake/transfer_file.h"
 #include "engine/sh/conventions.h"
@@ -20,7 +22,8 @@ struct ShardRange {
     size_t first = 0, vertices = 0;
 };
 
-ShardRange shardRange(const std::string& text, size_t vertices) {
+// A shard of no vertex is refused: its file would merge to nothing and hide a wrong N.
+ShardRange shardRange(const std::string& text, size_t vertices, const std::string& meshName) {
     ShardRange range;
     range.vertices = vertices;
     if (text.empty()) return range;
@@ -28,6 +31,11 @@ ShardRange shardRange(const std::string& text, size_t vertices) {
     std::regex_match(text, match, std::regex(R"((\d+)/(\d+))"));  // checked by the parser
     range.index = static_cast<uint32_t>(std::stoul(match[1]));
     range.count = static_cast<uint32_t>(std::stoul(match[2]));
+    if (range.count > vertices) {
+        throw CLI::ValidationError("--shard", text + ": '" + meshName + "' has " + std::to_string(vertices) +
+                                                  " vertices, so N must be at most " + std::to_string(vertices) +
+                                                  " (every shard needs a vertex)");
+    }
     range.first = vertices * range.index / range.count;
     range.vertices = vertices * (range.index + 1) / range.count - range.first;
     return range;
@@ -68,19 +76,22 @@ void addBakeOptions(CLI::App& app, BakeCommandOptions& options) {
     app.add_option("--transfer", options.transfer, "unshadowed, shadowed or interreflected")
         ->check(CLI::IsMember({"unshadowed", "shadowed", "interreflected"}));
     app.add_option("--bounces", options.bounces, "diffuse bounces (interreflected)")->check(CLI::Range(1u, 16u));
-    app.add_option("--albedo", options.albedo, "diffuse albedo of the bounces (interreflected)")->check(CLI::Range(0.0f, 1.0f));
+    app.add_option("--albedo", options.albedo, "diffuse albedo of the bounces (interreflected)")->check(numberIn(0.0, 1.0));
     app.add_option("--order", options.order, "SH bands (1..16)")->check(CLI::Range(1, 16));
     app.add_option("--samples", options.samples, "directions per vertex")->check(CLI::Range(1u, 1u << 24));
     app.add_option("--sampler", options.sampler, "stratified (jittered grid) or random")
         ->check(CLI::IsMember({"stratified", "random"}));
     app.add_option("--seed", options.seed, "random seed: the same seed gives the same file");
-    app.add_option("--threads", options.threads, "worker threads (0: all cores); the result does not depend on it");
+    app.add_option("--threads", options.threads,
+                   "worker threads, at most " + std::to_string(kMaxBakeThreads) + " (0: all cores); the result does not depend on it")
+        ->check(CLI::Range(0u, kMaxBakeThreads));
     app.add_option("--receiver", options.receiver, "bake the shadow ratios of this receiver mesh under MESH instead");
     app.add_option("--shard", options.shard, "bake only shard I of N (I counted from 0); join with `merge`")
         ->check(CLI::Validator(
             [](std::string& text) {
                 std::smatch m;
                 if (!std::regex_match(text, m, std::regex(R"((\d+)/(\d+))"))) return std::string("expected I/N");
+                if (m[1].length() > 9 || m[2].length() > 9) return std::string("I and N must be below 10^9");
                 return std::stoul(m[1]) < std::stoul(m[2]) ? std::string() : std::string("I must be below N");
             },
             "I/N"));
@@ -90,6 +101,7 @@ int runBake(const BakeCommandOptions& options) {
     if (options.mesh.empty() || options.out.empty()) {
         throw CLI::RequiredError("phantom-bake MESH --out FILE (or a command: probe, merge, info)");
     }
+    checkOutputFile("--out", options.out);
     bake::BakeOptions bakeOptions;
     bakeOptions.transfer = bake::parseTransferKind(options.transfer);
     bakeOptions.order = options.order;
@@ -117,7 +129,7 @@ int runBake(const BakeCommandOptions& options) {
     bake::BakeProgress progress;
     const auto start = std::chrono::steady_clock::now();
     if (options.receiver.empty()) {
-        const ShardRange range = shardRange(options.shard, object.positions.size());
+        const ShardRange range = shardRange(options.shard, object.positions.size(), options.mesh);
         h.kind = 0;
         h.meshVertices = object.positions.size();
         h.meshHash = scene::geometryHash(object);
@@ -133,7 +145,7 @@ int runBake(const BakeCommandOptions& options) {
         scene::MeshReport receiverReport;
         const scene::Mesh receiver = scene::loadMesh(options.receiver, &receiverReport);
         reportMesh(receiver, receiverReport);
-        const ShardRange range = shardRange(options.shard, receiver.positions.size());
+        const ShardRange range = shardRange(options.shard, receiver.positions.size(), options.receiver);
         bakeOptions.transfer = bake::TransferKind::Shadowed;
         h.transfer = static_cast<uint32_t>(bake::TransferKind::Shadowed);
         h.bounces = 0;
@@ -177,6 +189,7 @@ CLI::App* addMergeCommand(CLI::App& app, MergeCommandOptions& options) {
 }
 
 int runMerge(const MergeCommandOptions& options) {
+    checkOutputFile("--out", options.out);
     std::vector<bake::BakeFile> shards;
     for (const std::string& name : options.shards) shards.push_back(bake::readBakeFile(name));
     bake::writeBakeFile(options.out, bake::mergeShards(shards, options.shards));

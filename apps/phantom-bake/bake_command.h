@@ -9,6 +9,10 @@
 
 namespace phantom::apps {
 
+// More threads than this only add overhead on any machine the bake runs on; an unbounded count
+// exhausts the process's threads and aborts.
+constexpr unsigned kMaxBakeThreads = 256;
+
 struct BakeCommandOptions {
     std::string mesh;
     std::string out;

@@ -1,5 +1,7 @@
 #include "apps/phantom-bake/probe_command.h"
 
+#include "apps/common/cli.h"
+
 #include "engine/sh/irradiance.h"
 #include "engine/sh/probe_io.h"
 
@@ -41,7 +43,7 @@ void addProbeCommand(CLI::App& app, ProbeCommandOptions& options) {
         ->check(CLI::IsMember({"none", "hann", "lanczos"}));
     probe->add_option("--sun-threshold", options.sunThreshold,
                       "extract pixels brighter than this many times the median as a directional light (0: off)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(numberIn(0.0, 1e6));
     probe->add_flag("--clamp-nonfinite", options.clampNonFinite, "replace NaN and infinity by 0 instead of failing");
     probe->add_flag("--json", options.json, "print JSON");
 }

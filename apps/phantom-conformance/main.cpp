@@ -105,10 +105,27 @@ int main(int argc, char** argv) {
             for (const auto& c : cases) std::printf("%s\n", c.name.c_str());
             return 0;
         }
-        const std::regex pattern(filter.empty() ? ".*" : filter);
-        std::vector<Outcome> outcomes;
+        std::regex pattern;
+        try {
+            pattern = std::regex(filter.empty() ? ".*" : filter);
+        } catch (const std::regex_error& error) {
+            throw CLI::ValidationError("--case", "'" + filter + "' is not a regular expression: " + error.what());
+        }
+        std::vector<const conformance::ConformanceCase*> chosen;
         for (const auto& c : cases) {
-            if (!std::regex_search(c.name, pattern)) continue;
+            if (std::regex_search(c.name, pattern)) chosen.push_back(&c);
+        }
+        if (chosen.empty()) throw CLI::ValidationError("--case", "'" + filter + "' matches none of the cases (--list shows them)");
+        {
+            // Once up front, so that a device that does not exist is one message, not every case failing.
+            vk::ContextOptions options;
+            options.device = device;
+            options.applicationName = "phantom-conformance";
+            vk::Context check(options);
+        }
+        std::vector<Outcome> outcomes;
+        for (const conformance::ConformanceCase* chosenCase : chosen) {
+            const conformance::ConformanceCase& c = *chosenCase;
             Outcome o = runCase(c, device);
             std::printf("%-40s %s  error %-10g tolerance %-8g %.2fs  %s%s%s\n", o.name.c_str(),
                         o.passed ? "PASS" : "FAIL", o.result.error, o.result.tolerance, o.seconds,
@@ -120,6 +137,12 @@ int main(int argc, char** argv) {
         for (const Outcome& o : outcomes) passed += o.passed ? 1 : 0;
         if (!junitPath.empty()) io::writeFileAtomically(junitPath, junit(outcomes, device.empty() ? "default" : device));
         std::printf("%zu passed, %zu failed\n", passed, outcomes.size() - passed);
-        return passed == outcomes.size() && !outcomes.empty() ? 0 : apps::kExitRuntimeFailure;
+        if (passed == outcomes.size()) return 0;
+        std::fprintf(stderr, "phantom-conformance: %zu of %zu cases failed:", outcomes.size() - passed, outcomes.size());
+        for (const Outcome& o : outcomes) {
+            if (!o.passed) std::fprintf(stderr, " %s", o.name.c_str());
+        }
+        std::fprintf(stderr, "\n");
+        return apps::kExitRuntimeFailure;
     });
 }

@@ -2,12 +2,15 @@
 // frame graph and writes the last frame under ./phantom-out/.
 #include "apps/common/png.h"
 #include "apps/common/cli.h"
+#include "apps/common/frame_bounds.h"
 #include "apps/phantom-hmd/demo_frame.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_run.h"
+#include "apps/phantom-hmd/stop_signal.h"
 #include "engine/track/tag_detector.h"
 #include "engine/io/atomic_file.h"
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -53,6 +56,9 @@ int listDevices() {
     return 0;
 }
 
+// A soak runs 10,000 frames; a count past this is a typo, not a run.
+constexpr uint32_t kMaxFrames = 100'000'000;
+
 const std::regex kSizePattern(R"(([1-9]\d{0,4})x([1-9]\d{0,4}))");
 
 // --size was validated by the parser, so this cannot fail.
@@ -74,8 +80,11 @@ void writeOutputImages(const std::filesystem::path& directory, const apps::DemoS
 }
 
 int run(const Options& options, const apps::DemoSize& size) {
+    const std::string what = "--size " + options.size;
+    apps::checkFramePixels(what, size.width, size.height, size.views);
     vk::Context context(apps::contextOptions(options.device, "phantom-hmd"));
     apps::reportDevice(context);
+    apps::checkFrameFitsDevice(context, what, size.width, size.height, size.views, options.framesInFlight);
 
     apps::DemoFrame demo(context, size, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
@@ -90,8 +99,9 @@ int run(const Options& options, const apps::DemoSize& size) {
             captured.erase(timing.frameIndex);
         }
     };
-    uint32_t lastSlot = 0;
-    for (uint32_t frame = 0; frame < options.frames; ++frame) {
+    uint32_t lastSlot = 0, rendered = 0;
+    apps::catchStopSignals();
+    for (; rendered < options.frames && (rendered == 0 || !apps::stopSignal()); ++rendered) {
         lastSlot = executor.beginFrame();
         collect();
         captured[executor.frameIndex()] = demo.prepare(executor, lastSlot, executor.frameIndex());
@@ -100,13 +110,18 @@ int run(const Options& options, const apps::DemoSize& size) {
     executor.finish();
     collect();
 
-    if (options.frames > 0) writeOutputImages(options.out, size, demo.readback(lastSlot));
+    writeOutputImages(options.out, size, demo.readback(lastSlot));
     if (!options.stats.empty()) {
         nlohmann::json json = stats.toJson(context.deviceName(), size.width, size.height, size.views, executor);
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
         std::printf("stats written to %s\n", options.stats.c_str());
     }
     if (const int failed = apps::validationVerdict(context, "phantom-hmd")) return failed;
+    if (const int signal = apps::stopSignal()) {
+        std::fprintf(stderr, "phantom-hmd: stopped by %s after %u of %u frames; the last frame and the stats are written\n",
+                     signal == SIGINT ? "SIGINT" : "SIGTERM", rendered, options.frames);
+        return apps::stoppedExitCode(signal);
+    }
     return 0;
 }
 
@@ -118,7 +133,8 @@ int main(int argc, char** argv) {
                  "phantom-hmd"};
     Options options;
     apps::addDeviceOptions(app, options.device);
-    app.add_option("--frames", options.frames, "frames to render")->check(CLI::NonNegativeNumber);
+    app.add_option("--frames", options.frames, "frames to render, 1 to " + std::to_string(kMaxFrames))
+        ->check(CLI::Range(1u, kMaxFrames));
     app.add_option("--frames-in-flight", options.framesInFlight, "frames the CPU may run ahead (at least 2)")
         ->check(CLI::Range(2u, 8u));
     app.add_option("--size", options.size, "output size, WIDTHxHEIGHT")
@@ -138,21 +154,23 @@ int main(int argc, char** argv) {
         ->needs(scene);
     app.add_option("--pace", options.paceFps, "play a file input as a live camera at this many frames per second")
         ->needs(scene)
-        ->check(CLI::PositiveNumber);
+        ->check(apps::numberIn(0, 1000, true));
     app.add_option("--calib", options.calib, "OpenCV calibration (YAML/XML) instead of the scene's camera")->needs(scene);
     auto* quality = app.add_option("--quality", options.quality, "speed against accuracy: fast, balanced or reference")
                         ->check(CLI::IsMember({"fast", "balanced", "reference"}))
                         ->needs(scene);
     track::DetectorSettings& d = options.detector;
     auto* family = app.add_option("--family", d.family, "tag family (scenes)")->needs(scene);
-    auto* decimate = app.add_option("--decimate", d.decimate, "quad decimation (scenes)")->check(CLI::Range(1.0f, 16.0f))->needs(scene);
-    auto* sigma = app.add_option("--sigma", d.sigma, "blur before quad detection (scenes)")->check(CLI::NonNegativeNumber)->needs(scene);
+    auto* decimate = app.add_option("--decimate", d.decimate, "quad decimation (scenes)")->check(apps::numberIn(1, 16))->needs(scene);
+    auto* sigma = app.add_option("--sigma", d.sigma, "blur before quad detection, pixels (scenes)")->check(apps::numberIn(0, 100))->needs(scene);
     auto* refine = app.add_option("--refine-edges", d.refineEdges, "refine quad edges, 0 or 1 (scenes)")->needs(scene);
-    auto* sharpening = app.add_option("--sharpening", d.sharpening, "decode sharpening (scenes)")->needs(scene);
+    auto* sharpening = app.add_option("--sharpening", d.sharpening, "decode sharpening (scenes)")->check(apps::numberIn(0, 1))->needs(scene);
     auto* threads = app.add_option("--threads", d.threads, "detector threads (scenes)")->check(CLI::Range(1, 64))->needs(scene);
     auto* size = app.get_option("--size");
     return apps::runMain(app, argc, argv, [&] {
         if (options.listDevices) return listDevices();
+        apps::checkOutputFile("--stats", options.stats);
+        apps::checkOutputFile("--dump-graph", options.dumpGraph);
         if (!options.scene.empty()) {
             if (options.stereo) throw CLI::ValidationError("--stereo", "scenes render one view for now");
             apps::SceneRunOptions run{options.device, options.scene, options.input, options.frames, options.framesInFlight,

@@ -262,6 +262,13 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
             if (file.header.kind != 1) throw bake::BakeFileError("'" + r.bake.string() + "' is an object bake, not a receiver's");
             bake::checkMatchesMesh(file, r.bake.string(), phantom->mesh.positions.size(), scene::geometryHash(phantom->mesh),
                                    "phantom '" + r.phantom + "'");
+            std::vector<uint64_t> occluders;
+            std::string names;
+            for (const SceneObject& object : assets.objects) {
+                occluders.push_back(scene::geometryHash(object.mesh));
+                names += (names.empty() ? "" : ", ") + object.name;
+            }
+            bake::checkOccluder(file, r.bake.string(), occluders, names);
             return file;
         });
         bakedBands = std::min(bakedBands, static_cast<int>(receiver.bake.header.order));

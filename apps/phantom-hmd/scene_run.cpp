@@ -1,5 +1,6 @@
 #include "apps/phantom-hmd/scene_run.h"
 
+#include "apps/common/frame_bounds.h"
 #include "apps/common/png.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_frame.h"
@@ -136,11 +137,16 @@ int runScene(const SceneRunOptions& options) {
     std::string input = options.input.empty() ? scene.input : options.input;
     applyOverrides(scene, options.overrides, input);
     std::unique_ptr<track::CaptureSource> source = track::openCapture(input);
-    const SceneAssets assets = loadSceneAssets(scene, source->frameSize());
+    const cv::Size frameSize = source->frameSize();
+    // Before tracking and before any allocation: apriltag crashes on frames smaller than its tiles.
+    checkFramePixels("input '" + input + "'", frameSize.width, frameSize.height, 1);
+    track::checkDetectableSize(scene.tracking.detector, "input '" + input + "'", frameSize.width, frameSize.height);
+    const SceneAssets assets = loadSceneAssets(scene, frameSize);
     report(scene, assets, input);
 
     vk::Context context(contextOptions(options.device, "phantom-hmd"));
     reportDevice(context);
+    checkFrameFitsDevice(context, "input '" + input + "'", frameSize.width, frameSize.height, 1, options.framesInFlight);
 
     SceneFrame frame(context, assets, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);

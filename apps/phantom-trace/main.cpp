@@ -20,6 +20,12 @@ namespace {
 using namespace phantom;
 using nlohmann::json;
 
+// Bounds on the numbers a user gives: far beyond real cameras and tags, far inside what the pose
+// solver keeps finite.
+constexpr double kMaxPixels = 1e6;
+constexpr double kMaxTagSize = 10.0;  // metres
+constexpr double kMaxSquare = 10.0;   // metres
+
 struct CameraOptions {
     std::string calib;
     double fx = 0, fy = 0, cx = 0, cy = 0;
@@ -27,19 +33,20 @@ struct CameraOptions {
 
 void addCameraOptions(CLI::App& command, CameraOptions& camera) {
     auto* calib = command.add_option("--calib", camera.calib, "OpenCV calibration file (YAML or XML)");
-    auto* fx = command.add_option("--fx", camera.fx, "focal length x, pixels (instead of --calib)");
-    command.add_option("--fy", camera.fy, "focal length y, pixels");
-    command.add_option("--cx", camera.cx, "principal point x, pixels");
-    command.add_option("--cy", camera.cy, "principal point y, pixels");
+    auto* fx = command.add_option("--fx", camera.fx, "focal length x, pixels (instead of --calib)")
+                   ->check(apps::numberIn(0, kMaxPixels, true));
+    command.add_option("--fy", camera.fy, "focal length y, pixels")->check(apps::numberIn(0, kMaxPixels, true));
+    command.add_option("--cx", camera.cx, "principal point x, pixels")->check(apps::numberIn(-kMaxPixels, kMaxPixels));
+    command.add_option("--cy", camera.cy, "principal point y, pixels")->check(apps::numberIn(-kMaxPixels, kMaxPixels));
     calib->excludes(fx);
 }
 
 void addDetectorOptions(CLI::App& command, track::DetectorSettings& settings) {
     command.add_option("--family", settings.family, "tag family");
-    command.add_option("--decimate", settings.decimate, "quad decimation (speed against accuracy)")->check(CLI::Range(1.0f, 16.0f));
-    command.add_option("--sigma", settings.sigma, "Gaussian blur before quad detection")->check(CLI::NonNegativeNumber);
+    command.add_option("--decimate", settings.decimate, "quad decimation (speed against accuracy)")->check(apps::numberIn(1, 16));
+    command.add_option("--sigma", settings.sigma, "Gaussian blur before quad detection, pixels")->check(apps::numberIn(0, 100));
     command.add_option("--refine-edges", settings.refineEdges, "refine quad edges (0 or 1)");
-    command.add_option("--sharpening", settings.sharpening, "decode sharpening");
+    command.add_option("--sharpening", settings.sharpening, "decode sharpening")->check(apps::numberIn(0, 1));
     command.add_option("--threads", settings.threads, "detector threads")->check(CLI::Range(1, 64));
 }
 
@@ -56,9 +63,12 @@ track::Calibration cameraFor(const CameraOptions& camera, const cv::Mat& image, 
     return calibration;
 }
 
-cv::Mat readGray(const std::string& path) {
+cv::Mat readGray(const std::string& path, const track::DetectorSettings& detector) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw std::runtime_error("image '" + path + "' is a directory, not an image");
     cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
     if (image.empty()) throw std::runtime_error("cannot read image '" + path + "'");
+    track::checkDetectableSize(detector, "image '" + path + "'", image.cols, image.rows);
     return image;
 }
 
@@ -87,7 +97,7 @@ int main(int argc, char** argv) {
     CLI::App* detect = app.add_subcommand("detect", "detect tags; print JSON: id, corners (OpenCV pixels, apriltag order), "
                                                     "decision margin, the chosen pose and the other candidate");
     detect->add_option("--image", image, "the photo")->required();
-    detect->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(CLI::PositiveNumber);
+    detect->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(apps::numberIn(0, kMaxTagSize, true));
     addCameraOptions(*detect, camera);
     addDetectorOptions(*detect, detector);
 
@@ -95,23 +105,27 @@ int main(int argc, char** argv) {
     calibrate->add_option("--board", board, "inner corners, COLUMNSxROWS")->check(CLI::Validator(
         [](std::string& text) { return std::regex_match(text, std::regex(R"([1-9]\d?x[1-9]\d?)")) ? "" : "expected COLUMNSxROWS"; },
         "COLUMNSxROWS"));
-    calibrate->add_option("--square", square, "square edge, metres")->check(CLI::PositiveNumber);
+    calibrate->add_option("--square", square, "square edge, metres")->check(apps::numberIn(0, kMaxSquare, true));
     calibrate->add_option("IMAGES", images, "the chessboard photos")->required();
     calibrate->add_option("--out", out, "calibration file to write (.yml or .xml)")->required();
 
     CLI::App* trace = app.add_subcommand("phantom", "back-project a traced polygon onto the marker plane and write a mesh");
     trace->add_option("--image", image, "the photo with the marker")->required();
-    trace->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(CLI::PositiveNumber);
+    trace->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(apps::numberIn(0, kMaxTagSize, true));
     auto* polygonOption = trace->add_option("--polygon", polygon, "pixels \"x1,y1 x2,y2 ...\" around the real surface");
     trace->add_flag("--interactive", interactive, "click the polygon in a window instead (needs a display)")
         ->excludes(polygonOption);
-    trace->add_option("--subdivide", subdivide, "split triangles until no edge is longer (metres; 0: off)")->check(CLI::NonNegativeNumber);
+    trace->add_option("--subdivide", subdivide,
+                      "split triangles until no edge is longer (metres; 0: off), into at most " +
+                          std::to_string(track::kMaxTracedTriangles) + " triangles")
+        ->check(apps::numberIn(0, kMaxTagSize * 1000));
     trace->add_option("--out", out, "the mesh (.obj)")->required();
     addCameraOptions(*trace, camera);
     addDetectorOptions(*trace, detector);
 
     return apps::runMain(app, argc, argv, [&]() -> int {
         if (calibrate->parsed()) {
+            apps::checkOutputFile("--out", out);
             const auto x = board.find('x');
             track::ChessboardSpec spec{std::stoi(board.substr(0, x)), std::stoi(board.substr(x + 1)), square};
             std::vector<std::filesystem::path> paths(images.begin(), images.end());
@@ -127,7 +141,8 @@ int main(int argc, char** argv) {
         if (camera.calib.empty() && !(camera.fx > 0 && camera.fy > 0)) {
             throw CLI::ValidationError("camera", "give --calib FILE or --fx --fy --cx --cy");
         }
-        const cv::Mat gray = readGray(image);
+        apps::checkOutputFile("--out", out);
+        const cv::Mat gray = readGray(image, detector);
         const track::Calibration calibration = cameraFor(camera, gray, image);
         const std::vector<track::TagDetection> found = track::TagDetector(detector).detect(gray);
         if (found.empty()) throw std::runtime_error("no " + detector.family + " marker found in '" + image + "'");

@@ -83,6 +83,8 @@ void writeBakeFile(const std::filesystem::path& path, const BakeFile& file) {
 }
 
 BakeFile readBakeFile(const std::filesystem::path& path) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw BakeFileError("bake file '" + path.string() + "' is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw BakeFileError("cannot open bake file '" + path.string() + "'");
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -114,9 +116,12 @@ BakeFile readBakeFile(const std::filesystem::path& path) {
     h.shardIndex = r.get<uint32_t>();
     h.shardCount = r.get<uint32_t>();
     h.floatsPerVertex = r.get<uint32_t>();
-    const uint64_t floats = h.vertexCount * h.floatsPerVertex;
-    if (h.order < 1 || h.order > 16 || h.firstVertex + h.vertexCount > h.meshVertices ||
-        floats * sizeof(float) > bytes.size()) {
+    // Each count is bounded by the file's length before any product of them, so none overflows.
+    const uint64_t maxFloatsPerVertex = 1 + 2 * 16 * 16;  // a receiver at order 16
+    const bool countsFit = h.vertexCount <= bytes.size() && h.firstVertex <= h.meshVertices &&
+                           h.vertexCount <= h.meshVertices - h.firstVertex && h.floatsPerVertex <= maxFloatsPerVertex;
+    const uint64_t floats = countsFit ? h.vertexCount * h.floatsPerVertex : 0;
+    if (!countsFit || h.order < 1 || h.order > 16 || floats * sizeof(float) > bytes.size()) {
         throw BakeFileError("bake file '" + name + "' has an inconsistent header (or is truncated)");
     }
     file.payload.resize(floats);
@@ -172,6 +177,16 @@ void checkMatchesMesh(const BakeFile& file, const std::string& fileName, uint64_
     if (file.header.meshHash != meshHash) {
         throw BakeFileError("bake file '" + fileName + "' was baked for other geometry than '" + meshName + "'");
     }
+}
+
+void checkOccluder(const BakeFile& file, const std::string& fileName, const std::vector<uint64_t>& occluderHashes,
+                   const std::string& occluderNames) {
+    if (std::find(occluderHashes.begin(), occluderHashes.end(), file.header.occluderHash) != occluderHashes.end()) return;
+    std::ostringstream hash;
+    hash << std::hex << file.header.occluderHash;
+    throw BakeFileError("receiver bake '" + fileName + "' was baked under an occluder of geometry hash " + hash.str() +
+                        ", which is none of the scene's objects (" + (occluderNames.empty() ? "none" : occluderNames) +
+                        "): bake it again with phantom-bake OBJECT --receiver PHANTOM_MESH");
 }
 
 std::string describe(const BakeFile& file) {

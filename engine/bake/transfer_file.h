@@ -61,6 +61,11 @@ BakeFile mergeShards(const std::vector<BakeFile>& shards, const std::vector<std:
 
 std::string describe(const BakeFile& file);
 
+// Throws BakeFileError when receiver bake `file` was baked under none of `occluders` (its recorded
+// occluder hash matches none of their geometry hashes): its shadow ratios are another object's.
+void checkOccluder(const BakeFile& file, const std::string& fileName, const std::vector<uint64_t>& occluderHashes,
+                   const std::string& occluderNames);
+
 // Throws BakeFileError when `file` was not baked for `mesh` (vertex count or geometry differ).
 void checkMatchesMesh(const BakeFile& file, const std::string& fileName, uint64_t meshVertices, uint64_t meshHash,
                       const std::string& meshName);

@@ -1,5 +1,7 @@
 #include "engine/scene/mesh.h"
 
+#include "engine/scene/ply_bounds.h"
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -10,11 +12,17 @@
 namespace phantom::scene {
 
 Mesh loadMesh(const std::filesystem::path& path, MeshReport* report) {
-    if (!std::filesystem::exists(path)) throw MeshError("cannot open mesh '" + path.string() + "'");
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw MeshError("mesh '" + path.string() + "' is a directory, not a mesh file");
+    if (!std::filesystem::exists(path, error)) throw MeshError("cannot open mesh '" + path.string() + "': it does not exist");
+    checkPlyCounts(path);
     Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                                aiProcess_PreTransformVertices |
-                                                                aiProcess_SortByPType);
+    // The importer's own validation runs before its other steps: an index past the vertices, or a
+    // face without indices (a truncated file), is refused there instead of crashing the
+    // triangulation.
+    const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                                                aiProcess_JoinIdenticalVertices |
+                                                                aiProcess_PreTransformVertices | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
         throw MeshError("cannot load mesh '" + path.string() + "': " + importer.GetErrorString());
     }

@@ -30,7 +30,8 @@ struct MeshReport {
     size_t zeroNormals = 0;          // vertices only on degenerate triangles, or with cancelling normals
 };
 
-// Throws MeshError naming the file and the problem (unreadable, no triangles, a non-finite position).
+// Throws MeshError naming the file and the problem (missing, a directory, unreadable, a PLY header
+// whose counts the file cannot hold, an index past the vertices, no triangles, a non-finite position).
 Mesh loadMesh(const std::filesystem::path& path, MeshReport* report = nullptr);
 
 // Recomputes area-weighted vertex normals and fills the report (used by loadMesh, and for meshes

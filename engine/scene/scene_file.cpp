@@ -45,6 +45,24 @@ glm::dmat4 SceneDesc::worldFromLocal(const Placement& placement) const {
 
 namespace {
 
+// Bounds on what a scene may say, in the units of docs/scene-format.md: far beyond any real room,
+// and far inside what float arithmetic on the GPU keeps finite.
+constexpr double kMaxCoordinate = 1e4;        // metres, any position's component
+constexpr double kMaxSceneValue = 1e6;        // colours, albedos' and axes' components, and the like
+constexpr double kMaxMarkerSize = 10.0;       // metres
+constexpr double kMaxNearPlane = 10.0;        // metres
+constexpr double kMaxScale = 1e4;
+constexpr double kMaxIntensity = 1e6;         // probe scale, light irradiance, fire power
+constexpr double kMaxFocalOrCentre = 1e6;     // pixels
+constexpr double kMaxFilterValue = 1e6;       // One-Euro cutoffs (Hz) and beta
+constexpr double kMaxDegrees = 1e6;
+
+std::string readable(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
 const char* typeName(const json& value) {
     switch (value.type()) {
         case json::value_t::null: return "null";
@@ -98,7 +116,18 @@ public:
     }
     double positive(const std::string& key, std::optional<double> fallback = std::nullopt) {
         const double d = number(key, fallback);
-        if (!(d > 0)) fail(key, "must be greater than 0, is " + std::to_string(d));
+        if (!(d > 0)) fail(key, "must be greater than 0, is " + readable(d));
+        return d;
+    }
+    // In (0, high]: the upper bound keeps a value the renderer squares or inverts finite.
+    double positiveAtMost(const std::string& key, double high, std::optional<double> fallback = std::nullopt) {
+        const double d = positive(key, fallback);
+        if (d > high) fail(key, "must be at most " + readable(high) + ", is " + readable(d));
+        return d;
+    }
+    double within(const std::string& key, double low, double high, std::optional<double> fallback = std::nullopt) {
+        const double d = number(key, fallback);
+        if (d < low || d > high) fail(key, "must be in [" + readable(low) + ", " + readable(high) + "], is " + readable(d));
         return d;
     }
     int integer(const std::string& key, int low, int high, std::optional<int> fallback = std::nullopt) {
@@ -134,6 +163,7 @@ public:
     std::filesystem::path existingFile(const std::string& key) {
         const std::filesystem::path path = resolve(string(key));
         std::error_code error;
+        if (std::filesystem::is_directory(path, error)) fail(key, "'" + path.string() + "' is a directory, not a file");
         if (!std::filesystem::is_regular_file(path, error)) fail(key, "file '" + path.string() + "' does not exist");
         return path;
     }
@@ -154,9 +184,14 @@ public:
         }
         return out;
     }
-    glm::dvec3 vec3(const std::string& key, glm::dvec3 fallback) {
+    glm::dvec3 vec3(const std::string& key, glm::dvec3 fallback, double bound = kMaxSceneValue) {
         if (!has(key)) return fallback;
         const std::vector<double> v = numbers(key, 3);
+        for (size_t i = 0; i < 3; ++i) {
+            if (std::abs(v[i]) > bound) {
+                fail(key + "[" + std::to_string(i) + "]", "must be within +-" + readable(bound) + ", is " + readable(v[i]));
+            }
+        }
         return {v[0], v[1], v[2]};
     }
     void eachObject(const std::string& key, const std::function<void(Fields&)>& read) {
@@ -198,13 +233,13 @@ Placement readPlacement(Fields& f, bool allowMarker) {
         if (!allowMarker) f.fail("marker", "a marker's pose is relative to the world, not to another marker");
         p.marker = f.integer("marker", 0, 1 << 20);
     }
-    p.position = f.vec3("position", p.position);
+    p.position = f.vec3("position", p.position, kMaxCoordinate);
     f.object("rotation", [&](Fields& r) {
         p.rotationAxis = r.vec3("axis", p.rotationAxis);
         if (glm::length(p.rotationAxis) < 1e-9) r.fail("axis", "must not be the zero vector");
-        p.rotationDegrees = r.number("degrees");
+        p.rotationDegrees = r.within("degrees", -kMaxDegrees, kMaxDegrees);
     });
-    p.scale = f.positive("scale", 1.0);
+    p.scale = f.positiveAtMost("scale", kMaxScale, 1.0);
     return p;
 }
 
@@ -227,8 +262,9 @@ void readCamera(Fields& f, CameraDesc& camera) {
     }
     f.object("intrinsics", [&](Fields& k) {
         camera.source = CameraDesc::Source::Inline;
-        const double fx = k.positive("fx"), fy = k.positive("fy");
-        const double cx = k.number("cx"), cy = k.number("cy");
+        const double fx = k.positiveAtMost("fx", kMaxFocalOrCentre), fy = k.positiveAtMost("fy", kMaxFocalOrCentre);
+        const double cx = k.within("cx", -kMaxFocalOrCentre, kMaxFocalOrCentre);
+        const double cy = k.within("cy", -kMaxFocalOrCentre, kMaxFocalOrCentre);
         camera.calibration.cameraMatrix = cv::Matx33d(fx, 0, cx, 0, fy, cy, 0, 0, 1);
         camera.calibration.width = k.integer("width", 1, 1 << 15);
         camera.calibration.height = k.integer("height", 1, 1 << 15);
@@ -241,7 +277,7 @@ void readCamera(Fields& f, CameraDesc& camera) {
         }
     });
     camera.undistort = f.boolean("undistort", camera.undistort);
-    camera.nearPlane = f.positive("near", camera.nearPlane);
+    camera.nearPlane = f.positiveAtMost("near", kMaxNearPlane, camera.nearPlane);
 }
 
 void readTracking(Fields& f, TrackingDesc& tracking) {
@@ -249,18 +285,16 @@ void readTracking(Fields& f, TrackingDesc& tracking) {
     d.family = f.string("family", d.family);
     d.decimate = static_cast<float>(f.number("decimate", d.decimate));
     if (d.decimate < 1.0f || d.decimate > 16.0f) f.fail("decimate", "must be in [1, 16]");
-    d.sigma = static_cast<float>(f.number("sigma", d.sigma));
-    if (d.sigma < 0) f.fail("sigma", "must not be negative");
+    d.sigma = static_cast<float>(f.within("sigma", 0.0, 100.0, d.sigma));
     d.refineEdges = f.boolean("refine_edges", d.refineEdges);
-    d.sharpening = f.number("sharpening", d.sharpening);
+    d.sharpening = f.within("sharpening", 0.0, 1.0, d.sharpening);
     d.threads = f.integer("threads", 1, 64, d.threads);
     tracking.holdFrames = f.integer("hold_frames", 0, 100000, tracking.holdFrames);
     f.object("smoothing", [&](Fields& s) {
         tracking.smoothing = s.boolean("enabled", true);
-        tracking.minCutoff = s.positive("min_cutoff", tracking.minCutoff);
-        tracking.beta = s.number("beta", tracking.beta);
-        if (tracking.beta < 0) s.fail("beta", "must not be negative");
-        tracking.derivativeCutoff = s.positive("derivative_cutoff", tracking.derivativeCutoff);
+        tracking.minCutoff = s.positiveAtMost("min_cutoff", kMaxFilterValue, tracking.minCutoff);
+        tracking.beta = s.within("beta", 0.0, kMaxFilterValue, tracking.beta);
+        tracking.derivativeCutoff = s.positiveAtMost("derivative_cutoff", kMaxFilterValue, tracking.derivativeCutoff);
     });
 }
 
@@ -297,10 +331,13 @@ PhantomDesc readPhantom(Fields& f, const SceneDesc& scene, std::set<std::string>
             if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number()) {
                 t.fail("points[" + std::to_string(i) + "]", "expected [x, y]");
             }
-            traced.points.emplace_back(q[0].get<double>(), q[1].get<double>());
+            const double x = q[0].get<double>(), y = q[1].get<double>();
+            if (!(std::abs(x) <= kMaxFocalOrCentre && std::abs(y) <= kMaxFocalOrCentre)) {
+                t.fail("points[" + std::to_string(i) + "]", "each coordinate must be within +-" + readable(kMaxFocalOrCentre));
+            }
+            traced.points.emplace_back(x, y);
         }
-        traced.subdivide = t.number("subdivide", 0.0);
-        if (traced.subdivide < 0) t.fail("subdivide", "must not be negative");
+        traced.subdivide = t.within("subdivide", 0.0, kMaxCoordinate, 0.0);
         p.traced = std::move(traced);
     });
     return p;
@@ -323,9 +360,8 @@ LightDesc readLight(Fields& f, const SceneDesc& scene, std::set<std::string>& na
     for (int c = 0; c < 3; ++c) {
         if (light.color[c] < 0) f.fail("color", "channels must not be negative");
     }
-    light.intensity = f.positive("intensity", light.intensity);
-    light.range = f.number("range", light.range);
-    if (light.range < 0) f.fail("range", "must not be negative (0: unbounded)");
+    light.intensity = f.positiveAtMost("intensity", kMaxIntensity, light.intensity);
+    light.range = f.within("range", 0.0, kMaxCoordinate, light.range);
     if (light.type == LightDesc::Type::Directional && light.range > 0) f.fail("range", "a directional light has no range");
     if (light.type == LightDesc::Type::Spot) {
         light.innerDegrees = f.number("inner_degrees", light.innerDegrees);
@@ -339,7 +375,7 @@ LightDesc readLight(Fields& f, const SceneDesc& scene, std::set<std::string>& na
     checkMarkerReference(f, scene, light.pose);
     f.object("tracked_marker", [&](Fields& t) {
         light.trackedMarker = t.integer("id", 0, 1 << 20);
-        light.trackedMarkerSize = t.positive("size");
+        light.trackedMarkerSize = t.positiveAtMost("size", kMaxMarkerSize);
         if (scene.marker(*light.trackedMarker)) {
             t.fail("id", "marker " + std::to_string(*light.trackedMarker) +
                              " is one of the world's markers; a tracked light's marker moves on its own");
@@ -368,7 +404,7 @@ void readCompositing(Fields& f, CompositingDesc& compositing) {
 }
 
 void readShadows(Fields& f, ShadowsDesc& shadows) {
-    if (f.has("budget")) shadows.budget = f.integer("budget", 0, 1024);
+    if (f.has("budget")) shadows.budget = f.integer("budget", 0, static_cast<int>(kMaxShadowedLights));
     const std::string volumes = f.string("volumes", "auto");
     if (volumes == "auto") {
         shadows.volumes = ShadowsDesc::Volumes::Auto;
@@ -387,12 +423,12 @@ FireDesc readFire(Fields& f, const SceneDesc& scene, std::set<std::string>& name
     fire.name = uniqueName(f, names);
     fire.pose = readPlacement(f, true);
     checkMarkerReference(f, scene, fire.pose);
-    fire.radius = f.positive("radius", fire.radius);
+    fire.radius = f.positiveAtMost("radius", kMaxCoordinate, fire.radius);
     fire.particles = f.integer("particles", 1, 1 << 22, fire.particles);
-    fire.groups = f.integer("groups", 1, 1 << 22, fire.groups);
+    fire.groups = f.integer("groups", 1, static_cast<int>(kMaxSceneLights), fire.groups);
     if (fire.groups > fire.particles) f.fail("groups", "more groups than particles");
     fire.seed = f.integer("seed", 0, 1 << 30, fire.seed);
-    fire.power = f.positive("power", fire.power);
+    fire.power = f.positiveAtMost("power", kMaxIntensity, fire.power);
     return fire;
 }
 
@@ -414,7 +450,7 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
             MarkerDesc marker;
             marker.id = t.integer("id", 0, 1 << 20);
             if (scene.marker(marker.id)) t.fail("id", "marker " + std::to_string(marker.id) + " is listed twice");
-            marker.size = t.positive("size");
+            marker.size = t.positiveAtMost("size", kMaxMarkerSize);
             marker.pose = readPlacement(t, false);
             if (marker.pose.scale != 1.0) t.fail("scale", "a marker's pose has no scale (its size is `size`)");
             scene.markers.push_back(marker);
@@ -427,13 +463,13 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
         probe.file = p.existingFile("file");
         probe.pose = readPlacement(p, false);
         probe.clampNonFinite = p.boolean("clamp_non_finite", false);
-        probe.intensity = p.positive("intensity", 1.0);
+        probe.intensity = p.positiveAtMost("intensity", kMaxIntensity, 1.0);
         scene.probe = probe;
     });
     f.object("lighting", [&](Fields& l) {
         if (l.has("bands")) scene.lighting.bands = l.integer("bands", 1, 8);
         if (l.has("error_target")) {
-            scene.lighting.errorTarget = l.positive("error_target");
+            scene.lighting.errorTarget = l.positiveAtMost("error_target", 1.0);
             if (scene.lighting.bands) l.fail("error_target", "give either bands or error_target, not both");
         }
     });
@@ -463,6 +499,21 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
     f.object("shadows", [&](Fields& s) { readShadows(s, scene.shadows); });
     f.eachObject("fire", [&](Fields& fire) { scene.fires.push_back(readFire(fire, scene, fireNames)); });
     f.finish();
+    size_t groups = 0;
+    for (const FireDesc& fire : scene.fires) groups += static_cast<size_t>(fire.groups);
+    if (scene.lights.size() + groups > kMaxSceneLights) {
+        throw SceneError(file, "lights", std::to_string(scene.lights.size()) + " lights and " + std::to_string(groups) +
+                                             " fire groups: a scene may have at most " + std::to_string(kMaxSceneLights) +
+                                             " lights, fire groups included (each one is drawn in passes of its own)");
+    }
+    const auto casting = static_cast<size_t>(
+        std::count_if(scene.lights.begin(), scene.lights.end(), [](const LightDesc& l) { return l.castsShadows; }));
+    if (!scene.shadows.budget && casting > kMaxShadowedLights) {
+        throw SceneError(file, "shadows.budget", std::to_string(casting) + " lights cast shadows, at most " +
+                                                     std::to_string(kMaxShadowedLights) +
+                                                     " may: set a budget of at most that, or casts_shadows false");
+    }
+
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         if (!scene.objects[i].bake.empty() && !scene.probe) {
             throw SceneError(file, "objects[" + std::to_string(i) + "].bake", "a bake is lit by a probe: add one");
@@ -474,19 +525,82 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
 
 }  // namespace
 
+namespace {
+
+// Follows the parser through the document, so that an error it raises names the field it was in,
+// and refuses a key given twice in one object (the JSON library would keep the last silently).
+class FieldTracker {
+public:
+    explicit FieldTracker(const std::filesystem::path& file) : file_(file) {}
+
+    bool operator()(int, json::parse_event_t event, json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start: frames_.push_back({false, {}, 0, {}}); break;
+            case json::parse_event_t::array_start: frames_.push_back({true, {}, 0, {}}); break;
+            case json::parse_event_t::key: {
+                Frame& top = frames_.back();
+                top.key = parsed.get<std::string>();
+                if (!top.keys.insert(top.key).second) {
+                    throw SceneError(file_, path(), "the key '" + top.key + "' is given twice in this object");
+                }
+                break;
+            }
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                frames_.pop_back();
+                elementDone();
+                break;
+            case json::parse_event_t::value: elementDone(); break;
+        }
+        return true;
+    }
+    std::string path() const {
+        std::string out;
+        for (const Frame& f : frames_) {
+            if (f.array) {
+                out += "[" + std::to_string(f.index) + "]";
+            } else if (!f.key.empty()) {
+                out += (out.empty() ? "" : ".") + f.key;
+            }
+        }
+        return out;
+    }
+
+private:
+    struct Frame {
+        bool array;
+        std::string key;
+        size_t index;
+        std::set<std::string> keys;
+    };
+    void elementDone() {
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    }
+    const std::filesystem::path& file_;
+    std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 SceneDesc parseScene(const std::string& text, const std::filesystem::path& file) {
     json root;
+    FieldTracker tracker(file);
     try {
-        root = json::parse(text);
+        root = json::parse(text, std::ref(tracker));
     } catch (const json::parse_error& e) {
         const size_t offset = std::min<size_t>(e.byte, text.size());
         const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
-        throw SceneError(file, "", "not valid JSON (line " + std::to_string(line) + "): " + e.what());
+        throw SceneError(file, tracker.path(), "not valid JSON (line " + std::to_string(line) + "): " + e.what());
+    } catch (const json::out_of_range& e) {
+        // A number past the largest double (1e999): the library's message names neither file nor field.
+        throw SceneError(file, tracker.path(), std::string("a number too large for a double (") + e.what() + ")");
     }
     return parse(root, file);
 }
 
 SceneDesc readScene(const std::filesystem::path& file) {
+    std::error_code error;
+    if (std::filesystem::is_directory(file, error)) throw SceneError(file, "", "is a directory, not a scene file");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw SceneError(file, "", "cannot open the scene file");
     std::stringstream text;

@@ -34,6 +34,12 @@ private:
 
 constexpr int kSceneFormatVersion = 1;
 
+// Every light, and every fire group, is drawn in passes of its own each frame, and each shadowed
+// one adds its shadow volumes: bounds that one frame on lavapipe finishes well inside the
+// executor's 20 s watchdog (measured, docs/scene-format.md).
+constexpr size_t kMaxSceneLights = 256;
+constexpr size_t kMaxShadowedLights = 64;
+
 // A placement: relative to a marker (the marker's tag frame) or to the world.
 struct Placement {
     std::optional<int> marker;

@@ -1,5 +1,7 @@
 #include "engine/sh/probe_io.h"
 
+#include "engine/sh/probe_io_radiance.h"
+
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfEnvmapAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -11,7 +13,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <vector>
 
 namespace phantom::sh {
 namespace {
@@ -66,8 +70,15 @@ Probe readExr(const std::filesystem::path& path) {
 }
 
 Probe readRadiance(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max())) {
+        throw ProbeError("probe '" + path.string() + "' is larger than the 2 GiB a Radiance file may be here");
+    }
+    checkRadianceData(bytes, path.string());
     int width = 0, height = 0, channels = 0;
-    std::unique_ptr<float, void (*)(void*)> data(stbi_loadf(path.c_str(), &width, &height, &channels, 3), stbi_image_free);
+    std::unique_ptr<float, void (*)(void*)> data(
+        stbi_loadf_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 3), stbi_image_free);
     if (!data) {
         throw ProbeError("cannot read probe '" + path.string() + "': " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error"));
     }
@@ -83,6 +94,8 @@ Probe readRadiance(const std::filesystem::path& path) {
 }  // namespace
 
 Probe loadProbe(const std::filesystem::path& path, const ProbeLoadOptions& options, ProbeLoadReport* report) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw ProbeError("probe '" + path.string() + "' is a directory, not a probe file");
     if (!std::ifstream(path)) throw ProbeError("cannot open probe '" + path.string() + "'");
     std::string extension = path.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });

@@ -130,6 +130,12 @@ scene::Mesh planarMesh(const std::vector<cv::Point2d>& polygon, double maxEdge) 
                 for (int k = 0; k < 3; ++k) longest = std::max(longest, cv::norm(points[triangles[t + k]] - points[triangles[t + (k + 1) % 3]]));
             }
             if (longest <= maxEdge) break;
+            if (4 * triangles.size() / 3 > kMaxTracedTriangles) {
+                std::ostringstream problem;
+                problem << "subdividing to edges of " << maxEdge << " m would make more than " << kMaxTracedTriangles
+                        << " triangles; the smallest edge within that bound here is " << longest << " m";
+                throw std::invalid_argument(problem.str());
+            }
             std::vector<uint32_t> finer;
             for (size_t t = 0; t < triangles.size(); t += 3) {
                 const uint32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];

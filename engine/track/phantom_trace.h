@@ -38,6 +38,11 @@ std::vector<uint32_t> triangulatePolygon(const std::vector<cv::Point2d>& polygon
 
 // The polygon (in the marker plane, metres) as a mesh, its triangles split at edge midpoints
 // until no edge is longer than `maxEdge` (0: no subdivision); normals +Z of the marker frame.
+// The most triangles subdivision may make: each level quarters every triangle, so a tiny maxEdge
+// would otherwise grow the mesh without bound.
+constexpr size_t kMaxTracedTriangles = size_t{1} << 20;
+// Throws std::invalid_argument, with the smallest maxEdge within the bound, when subdividing to
+// maxEdge would make more than kMaxTracedTriangles.
 scene::Mesh planarMesh(const std::vector<cv::Point2d>& polygon, double maxEdge);
 
 // Writes an OBJ (positions, normals, faces) to a temporary name and renames it when whole.

@@ -9,9 +9,26 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace phantom::track {
+
+int minimumDetectableSide(const DetectorSettings& settings) {
+    constexpr int kThresholdTile = 4;
+    return kThresholdTile * std::max(2, static_cast<int>(std::ceil(settings.decimate)));
+}
+
+void checkDetectableSize(const DetectorSettings& settings, const std::string& source, int width, int height) {
+    const int side = minimumDetectableSide(settings);
+    if (width < side || height < side) {
+        std::ostringstream problem;
+        problem << source << " is " << width << "x" << height << ": tag detection needs at least " << side << "x" << side
+                << " pixels (8, and 4 x the decimation " << settings.decimate << ")";
+        throw std::invalid_argument(problem.str());
+    }
+}
 
 struct TagDetector::Impl {
     apriltag_family_t* family = nullptr;
@@ -19,7 +36,7 @@ struct TagDetector::Impl {
     apriltag_detector_t* detector = nullptr;
 };
 
-TagDetector::TagDetector(const DetectorSettings& settings) : impl_(std::make_unique<Impl>()) {
+TagDetector::TagDetector(const DetectorSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
     if (settings.family == "tag36h11") {
         impl_->family = tag36h11_create();
         impl_->destroyFamily = tag36h11_destroy;
@@ -55,6 +72,7 @@ TagDetector::~TagDetector() {
 
 std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
     if (gray.empty() || gray.type() != CV_8UC1) throw std::invalid_argument("tag detection needs an 8-bit grey image");
+    checkDetectableSize(settings_, "the image", gray.cols, gray.rows);
     cv::Mat continuous = gray.isContinuous() ? gray : gray.clone();
     image_u8_t image{continuous.cols, continuous.rows, static_cast<int32_t>(continuous.step), continuous.data};
     zarray_t* found = apriltag_detector_detect(impl_->detector, &image);

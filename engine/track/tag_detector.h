@@ -30,6 +30,13 @@ struct TagDetection {
     int hamming = 0;
 };
 
+// apriltag thresholds the decimated image in tiles of 4x4 pixels and reads outside its arrays when
+// a side has no whole tile, so a smaller image is refused before it gets there: each side must be
+// at least 8 pixels and 4 x the decimation (rounded up).
+int minimumDetectableSide(const DetectorSettings& settings);
+// Throws std::invalid_argument naming `source`, its size and the bound when a side is shorter.
+void checkDetectableSize(const DetectorSettings& settings, const std::string& source, int width, int height);
+
 class TagDetector {
 public:
     explicit TagDetector(const DetectorSettings& settings);  // throws std::invalid_argument for an unknown family
@@ -37,10 +44,12 @@ public:
     TagDetector(const TagDetector&) = delete;
     TagDetector& operator=(const TagDetector&) = delete;
 
-    // `gray` is 8-bit single channel. Detections sorted by id, then by first corner.
+    // `gray` is 8-bit single channel, each side at least minimumDetectableSide. Detections sorted by
+    // id, then by first corner.
     std::vector<TagDetection> detect(const cv::Mat& gray) const;
 
 private:
+    DetectorSettings settings_;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

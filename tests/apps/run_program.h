@@ -25,6 +25,29 @@ inline ProgramRun runProgram(const std::string& program, const std::string& argu
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
 }
 
+struct SplitRun {
+    int exitCode;  // 124: killed by the time limit (a hang)
+    std::string out, err;
+};
+
+// Like runProgram, with stdout and stderr apart, under `timeout` so that a hang fails instead of
+// blocking the suite.
+inline SplitRun runProgramSplit(const std::string& program, const std::string& arguments,
+                                const std::filesystem::path& directory, int timeoutSeconds = 60) {
+    const std::filesystem::path out = directory / "stdout.txt", err = directory / "stderr.txt";
+    const std::string command = "cd '" + directory.string() + "' && timeout " + std::to_string(timeoutSeconds) + " '" +
+                                program + "' " + arguments + " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    auto read = [](const std::filesystem::path& path) {
+        std::ifstream in(path);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    SplitRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(out), read(err)};
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return run;
+}
+
 inline std::filesystem::path freshDirectory(const std::string& name) {
     std::filesystem::path directory = std::filesystem::temp_directory_path() / ("phantom-test-" + name);
     std::filesystem::remove_all(directory);

@@ -1,0 +1,96 @@
+#include "engine/scene/ply_bounds.h"
+
+#include "engine/scene/mesh.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace phantom::scene {
+namespace {
+
+struct Element {
+    std::string name;
+    uint64_t count = 0;
+    uint64_t minimumBinaryBytes = 0;  // per element: each scalar's size, each list's count
+    uint64_t values = 0;              // per element: scalars, and lists (at least their count)
+};
+
+uint64_t typeSize(const std::string& type, const std::filesystem::path& path) {
+    static const std::map<std::string, uint64_t> sizes = {
+        {"char", 1},  {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},   {"ushort", 2}, {"int16", 2},
+        {"uint16", 2}, {"int", 4},   {"uint", 4},   {"int32", 4},   {"uint32", 4},  {"float", 4},  {"float32", 4},
+        {"double", 8}, {"float64", 8}};
+    const auto found = sizes.find(type);
+    if (found == sizes.end()) throw MeshError("mesh '" + path.string() + "': PLY property type '" + type + "' is unknown");
+    return found->second;
+}
+
+}  // namespace
+
+void checkPlyCounts(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) return;
+    const std::string name = path.string();
+    std::string format;
+    std::vector<Element> elements;
+    bool ended = false;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        std::istringstream words(line);
+        std::string keyword;
+        words >> keyword;
+        if (keyword == "end_header") {
+            ended = true;
+            break;
+        }
+        if (keyword == "format") {
+            words >> format;
+        } else if (keyword == "element") {
+            Element element;
+            std::string count;
+            words >> element.name >> count;
+            if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 12) {
+                throw MeshError("mesh '" + name + "': PLY element '" + element.name + "' has count '" + count +
+                                "', not a whole number up to " + std::to_string(kMaxPlyElementCount));
+            }
+            element.count = std::stoull(count);
+            if (element.count > kMaxPlyElementCount) {
+                throw MeshError("mesh '" + name + "': PLY element '" + element.name + "' declares " + count +
+                                " entries, more than the " + std::to_string(kMaxPlyElementCount) + " a PLY file may hold");
+            }
+            elements.push_back(element);
+        } else if (keyword == "property" && !elements.empty()) {
+            std::string type;
+            words >> type;
+            if (type == "list") {
+                std::string countType;
+                words >> countType;
+                elements.back().minimumBinaryBytes += typeSize(countType, path);
+            } else {
+                elements.back().minimumBinaryBytes += typeSize(type, path);
+            }
+            ++elements.back().values;
+        }
+    }
+    if (!ended) throw MeshError("mesh '" + name + "': the PLY header has no end_header line");
+    const std::streamoff headerEnd = in.tellg();
+    in.seekg(0, std::ios::end);
+    const auto remaining = static_cast<uint64_t>(in.tellg() - headerEnd);
+    const bool ascii = format == "ascii";
+    uint64_t needed = 0;
+    for (const Element& e : elements) {
+        const uint64_t perElement = ascii ? 2 * e.values : e.minimumBinaryBytes;
+        needed += e.count * perElement;  // each term below 2^31 x 2^16: no overflow
+        // An ASCII file may end without a final separator.
+        if (needed > remaining + (ascii ? 1 : 0)) {
+            throw MeshError("mesh '" + name + "': its PLY header declares " + std::to_string(e.count) + " " + e.name +
+                            " entries, which need at least " + std::to_string(needed) + " bytes with those before them, but only " +
+                            std::to_string(remaining) + " bytes follow the header (truncated, or a wrong count)");
+        }
+    }
+}
+
+}  // namespace phantom::scene
