@@ -11,8 +11,9 @@ namespace phantom::apps {
 
 // At most 4096x4096 pixels a frame, all views together: an HMD's eyes or a 4K camera fit easily.
 constexpr uint64_t kMaxFramePixels = uint64_t{1} << 24;
-// Device memory a frame takes per pixel and frame in flight: measured on lavapipe at two sizes
-// (the difference of the stats' device_bytes over the difference in pixels), with margin.
+// Device memory a frame takes per pixel and frame in flight, with margin: on lavapipe the stats'
+// device_bytes grew by 48 bytes a pixel for the demo and 88 for a lit scene between 320x240 and
+// 1280x960 at 2 frames in flight, i.e. 24 and 44 per frame in flight.
 constexpr uint64_t kDeviceBytesPerPixel = 64;
 
 // Throws std::invalid_argument naming `what` when the frame has more than kMaxFramePixels.

@@ -2,6 +2,8 @@
 
 #include "engine/scene/mesh.h"
 
+#include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -10,11 +12,74 @@
 namespace phantom::scene {
 namespace {
 
+struct Property {
+    bool list = false;
+    uint64_t countSize = 0;  // lists: the size of the count
+    uint64_t size = 0;       // the scalar's, or a list item's, size
+};
+
 struct Element {
     std::string name;
     uint64_t count = 0;
     uint64_t minimumBinaryBytes = 0;  // per element: each scalar's size, each list's count
     uint64_t values = 0;              // per element: scalars, and lists (at least their count)
+    std::vector<Property> properties;
+};
+
+// Walks the body value by value (lists by their counts) and throws when it ends before the last
+// element: the importer fills a cut-off file's missing faces silently.
+class BodyWalk {
+public:
+    BodyWalk(const std::string& body, bool ascii, bool bigEndian) : body_(body), ascii_(ascii), bigEndian_(bigEndian) {}
+
+    // False when the body ends first.
+    bool element(const Element& e) {
+        for (const Property& p : e.properties) {
+            uint64_t items = 1;
+            if (p.list) {
+                if (!count(p.countSize, items)) return false;
+            }
+            for (uint64_t i = 0; i < items; ++i) {
+                if (!skip(p.size)) return false;
+            }
+        }
+        return true;
+    }
+
+private:
+    bool token(std::string* out) {
+        while (offset_ < body_.size() && std::isspace(static_cast<unsigned char>(body_[offset_]))) ++offset_;
+        const size_t start = offset_;
+        while (offset_ < body_.size() && !std::isspace(static_cast<unsigned char>(body_[offset_]))) ++offset_;
+        if (out) out->assign(body_, start, offset_ - start);
+        return offset_ > start;
+    }
+    bool skip(uint64_t size) {
+        if (ascii_) return token(nullptr);
+        if (body_.size() - offset_ < size) return false;
+        offset_ += size;
+        return true;
+    }
+    bool count(uint64_t size, uint64_t& items) {
+        if (ascii_) {
+            std::string text;
+            if (!token(&text)) return false;
+            items = std::strtoull(text.c_str(), nullptr, 10);
+            return true;
+        }
+        if (body_.size() - offset_ < size) return false;
+        items = 0;
+        for (uint64_t b = 0; b < size; ++b) {
+            const auto byte = static_cast<unsigned char>(body_[offset_ + (bigEndian_ ? b : size - 1 - b)]);
+            items = (items << 8) | byte;
+        }
+        offset_ += size;
+        return true;
+    }
+
+    const std::string& body_;
+    bool ascii_, bigEndian_;
+    size_t offset_ = 0;
 };
 
 uint64_t typeSize(const std::string& type, const std::filesystem::path& path) {
@@ -65,13 +130,19 @@ void checkPlyCounts(const std::filesystem::path& path) {
         } else if (keyword == "property" && !elements.empty()) {
             std::string type;
             words >> type;
+            Property property;
             if (type == "list") {
-                std::string countType;
-                words >> countType;
-                elements.back().minimumBinaryBytes += typeSize(countType, path);
+                std::string countType, itemType;
+                words >> countType >> itemType;
+                property.list = true;
+                property.countSize = typeSize(countType, path);
+                property.size = typeSize(itemType, path);
+                elements.back().minimumBinaryBytes += property.countSize;
             } else {
-                elements.back().minimumBinaryBytes += typeSize(type, path);
+                property.size = typeSize(type, path);
+                elements.back().minimumBinaryBytes += property.size;
             }
+            elements.back().properties.push_back(property);
             ++elements.back().values;
         }
     }
@@ -89,6 +160,19 @@ void checkPlyCounts(const std::filesystem::path& path) {
             throw MeshError("mesh '" + name + "': its PLY header declares " + std::to_string(e.count) + " " + e.name +
                             " entries, which need at least " + std::to_string(needed) + " bytes with those before them, but only " +
                             std::to_string(remaining) + " bytes follow the header (truncated, or a wrong count)");
+        }
+    }
+    in.clear();
+    in.seekg(headerEnd);
+    const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    BodyWalk walk(body, ascii, format == "binary_big_endian");
+    for (const Element& e : elements) {
+        if (e.properties.empty()) continue;
+        for (uint64_t i = 0; i < e.count; ++i) {
+            if (!walk.element(e)) {
+                throw MeshError("mesh '" + name + "' ends inside " + e.name + " " + std::to_string(i) + " of " +
+                                std::to_string(e.count) + " (truncated)");
+            }
         }
     }
 }

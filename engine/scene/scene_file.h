@@ -35,10 +35,11 @@ private:
 constexpr int kSceneFormatVersion = 1;
 
 // Every light, and every fire group, is drawn in passes of its own each frame, and each shadowed
-// one adds its shadow volumes: bounds that one frame on lavapipe finishes well inside the
-// executor's 20 s watchdog (measured, docs/scene-format.md).
-constexpr size_t kMaxSceneLights = 256;
-constexpr size_t kMaxShadowedLights = 64;
+// one adds its shadow volumes. At these bounds one 640x480 frame on lavapipe took 5.4 s (p95 5.8 s)
+// on a loaded 2-core machine, inside the executor's 20 s watchdog; 2,000 lights went past it
+// (docs/scene-format.md).
+constexpr size_t kMaxSceneLights = 128;
+constexpr size_t kMaxShadowedLights = 32;
 
 // A placement: relative to a marker (the marker's tag frame) or to the world.
 struct Placement {

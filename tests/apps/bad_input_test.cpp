@@ -118,14 +118,15 @@ TEST(BadInput, ATruncatedPlyIsRefused) {
                   {"mesh 'head.ply'", "declares 453 vertex entries", "truncated"});
     // Cut inside the faces, where the counts still fit the bytes that are left.
     writePrefix(bunny, dir / "tail.ply", fs::file_size(bunny) - 40);
-    expectRefused(PHANTOM_BAKE_PATH, "tail.ply --out x.bake --samples 4", dir, 1, {"mesh 'tail.ply'"});
+    expectRefused(PHANTOM_BAKE_PATH, "tail.ply --out x.bake --samples 4", dir, 1,
+                  {"mesh 'tail.ply' ends inside face", "of 948 (truncated)"});
 }
 
 // Row 5: the thread count has an upper bound.
 TEST(BadInput, TooManyBakeThreadsAreAUsageError) {
     const auto dir = freshDirectory("bad-threads");
     expectRefused(PHANTOM_BAKE_PATH, "'" + (kData / "meshes" / "probulator_bunny.obj").string() + "' --out x.bake --threads 100000",
-                  dir, 2, {"phantom-bake: --threads", "100000", "[0 - 256]"});
+                  dir, 2, {"phantom-bake: --threads", "100000 not in range 0 to 256"});
 }
 
 // Row 6: a scene's lights are bounded by what one frame can draw on the device.
@@ -139,12 +140,12 @@ TEST(BadInput, TooManyLightsAreRefusedAtLoad) {
         s["lights"] = lights;
     });
     expectRefused(PHANTOM_HMD_PATH, "--scene scene.json --frames 1 --out out", dir, 1,
-                  {"scene.json: lights", "10000 lights", "at most 256"});
+                  {"scene.json: lights", "10000 lights", "at most 128"});
     sceneWith(dir, [](json& s) {
         s["fire"] = json::array({{{"name", "f"}, {"particles", 100000}, {"groups", 4096}}});
     });
     expectRefused(PHANTOM_HMD_PATH, "--scene scene.json --frames 1 --out out", dir, 1,
-                  {"scene.json: fire[0].groups", "must be in [1, 256], is 4096"});
+                  {"scene.json: fire[0].groups", "must be in [1, 128], is 4096"});
 }
 
 // Row 7, and a demo input of the same kind: refused before anything is allocated.
@@ -164,7 +165,7 @@ TEST(BadInput, ATruncatedHdrProbeIsRefused) {
     expectRefused(PHANTOM_BAKE_PATH, "probe cut.hdr", dir, 1, {"probe 'cut.hdr' is truncated", "scanline"});
     sceneWith(dir, [](json& s) { s["probe"] = {{"file", "cut.hdr"}}; });
     expectRefused(PHANTOM_HMD_PATH, "--scene scene.json --frames 1 --out out", dir, 1,
-                  {"scene.json: probe.file", "'" + (dir / "cut.hdr").string() + "' is truncated"});
+                  {"scene.json: probe.file", "probe 'cut.hdr' is truncated"});
 }
 
 // Row 9: a PLY header's count against the file's length.
@@ -215,7 +216,7 @@ TEST(BadInput, AReceiverBakeOfAnotherOccluderIsRefused) {
                   .exitCode,
               0);
     expectRefused(PHANTOM_HMD_PATH, "--scene scene.json --frames 1 --out out", dir, 1,
-                  {"scene.json: receivers[0].bake", "receiver bake '" + (dir / "table.bake").string() + "'",
+                  {"scene.json: receivers[0].bake", "receiver bake 'table.bake'",
                    "none of the scene's objects (bunny)"});
 }
 
@@ -236,7 +237,7 @@ TEST(BadInput, AbsurdValuesAndDuplicatedKeysAreRefused) {
     expectRefused(PHANTOM_HMD_PATH, run, dir, 1, {"scene.json: input: the key 'input' is given twice in this object"});
     expectRefused(PHANTOM_TRACE_PATH, "detect --image x.png --tag-size 1e308 --fx 1 --fy 1", dir, 2,
                   {"phantom-trace: --tag-size: 1e308 is not in (0, 10]"});
-    expectRefused(PHANTOM_HMD_PATH, "--frames 0", dir, 2, {"phantom-hmd: --frames", "[1 - 100000000]"});
+    expectRefused(PHANTOM_HMD_PATH, "--frames 0", dir, 2, {"phantom-hmd: --frames", "0 not in range 1 to 100000000"});
     fs::copy_file(kScenes / "table.obj", dir / "table.obj", fs::copy_options::overwrite_existing);
     expectRefused(PHANTOM_BAKE_PATH, "table.obj --out s.bake --shard 1/99999", dir, 2,
                   {"--shard", "'table.obj' has", "N must be at most"});
