@@ -52,6 +52,7 @@ vk::ContextOptions contextOptions(const DeviceOptions& options, const std::strin
 
 void reportDevice(const vk::Context& context) {
     std::printf("device: %s%s\n", context.deviceName().c_str(), context.validating() ? " (validation on)" : "");
+    std::fflush(stdout);  // a log or a supervisor sees that the run is up
 }
 
 int validationVerdict(const vk::Context& context, const std::string& program) {

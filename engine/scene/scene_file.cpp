@@ -361,7 +361,9 @@ LightDesc readLight(Fields& f, const SceneDesc& scene, std::set<std::string>& na
         if (light.color[c] < 0) f.fail("color", "channels must not be negative");
     }
     light.intensity = f.positiveAtMost("intensity", kMaxIntensity, light.intensity);
-    light.range = f.within("range", 0.0, kMaxCoordinate, light.range);
+    light.range = f.number("range", light.range);
+    if (light.range < 0) f.fail("range", "must not be negative (0: unbounded)");
+    if (light.range > kMaxCoordinate) f.fail("range", "must be at most " + readable(kMaxCoordinate) + " metres");
     if (light.type == LightDesc::Type::Directional && light.range > 0) f.fail("range", "a directional light has no range");
     if (light.type == LightDesc::Type::Spot) {
         light.innerDegrees = f.number("inner_degrees", light.innerDegrees);

@@ -116,7 +116,12 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 TEST(SceneFile, ErrorsNameTheFileAndTheField) {
     const std::string full = fullScene();
-    expectError("{\"version\": 1,\n \"input\": }", "", "line 2");
+    expectError("{\"version\": 1,\n \"input\": }", "input", "line 2");
+    expectError("{\"version\": 1, \"camera\": {\"near\": 1e999}}", "camera.near", "too large for a double");
+    expectError("{\"version\": 1, \"markers\": {\"tags\": [{\"id\": 0}, {\"id\": 1, \"id\": 2}]}}", "markers.tags[1].id",
+                "given twice");
+    expectError(replaced(full, "{\"id\": 0, \"size\": 0.16}", "{\"id\": 0, \"size\": 1e308}"), "markers.tags[0].size",
+                "at most 10");
     expectError(R"({"input": "demo"})", "version", "missing");
     expectError(R"({"version": 2})", "version", "version 2");
     expectError(R"({"version": 1, "imput": "demo"})", "imput", "unknown field");
