@@ -10,7 +10,6 @@
 #include "engine/track/tag_detector.h"
 #include "engine/io/atomic_file.h"
 
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -119,11 +118,7 @@ int run(const Options& options, const apps::DemoSize& size) {
         std::printf("stats written to %s\n", options.stats.c_str());
     }
     if (const int failed = apps::validationVerdict(context, "phantom-hmd")) return failed;
-    if (const int signal = apps::stopSignal()) {
-        std::fprintf(stderr, "phantom-hmd: stopped by %s after %u of %u frames; the last frame and the stats are written\n",
-                     signal == SIGINT ? "SIGINT" : "SIGTERM", rendered, options.frames);
-        return apps::stoppedExitCode(signal);
-    }
+    if (const int stopped = apps::reportStop(rendered, options.frames)) return stopped;
     return 0;
 }
 

@@ -4,6 +4,7 @@
 #include "apps/common/png.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_frame.h"
+#include "apps/phantom-hmd/stop_signal.h"
 #include "engine/io/atomic_file.h"
 #include "engine/scene/mesh_topology.h"
 #include "engine/track/camera_projection.h"
@@ -221,7 +222,8 @@ int runScene(const SceneRunOptions& options) {
     std::optional<std::chrono::steady_clock::time_point> firstCapture;
     const auto runStart = std::chrono::steady_clock::now();
     std::optional<uint64_t> lastUsed;  // the sequence of the tracking result the previous frame used
-    while (rendered < options.frames) {
+    catchStopSignals();
+    while (rendered < options.frames && (rendered == 0 || !stopSignal())) {
         std::optional<track::CapturedFrame> camera = capture.waitLatest(std::chrono::milliseconds(5000));
         if (!camera) {
             if (!capture.ended()) throw std::runtime_error("input '" + input + "': no frame for 5 s");
@@ -303,6 +305,7 @@ int runScene(const SceneRunOptions& options) {
         json["tracking"]["dropped"] = capture.dropped();
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
     }
+    if (const int stopped = reportStop(rendered, options.frames)) return stopped;
     return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "apps/phantom-hmd/stop_signal.h"
 
 #include <csignal>
+#include <cstdio>
 
 namespace phantom::apps {
 namespace {
@@ -22,6 +23,12 @@ void catchStopSignals() {
 
 int stopSignal() { return received; }
 
-int stoppedExitCode(int signal) { return 128 + signal; }
+int reportStop(uint32_t rendered, uint32_t asked) {
+    const int signal = received;
+    if (signal == 0) return 0;
+    std::fprintf(stderr, "phantom-hmd: stopped by %s after %u of %u frames; the last frame and the stats are written\n",
+                 signal == SIGINT ? "SIGINT" : "SIGTERM", rendered, asked);
+    return 128 + signal;
+}
 
 }  // namespace phantom::apps

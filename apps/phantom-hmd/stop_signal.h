@@ -2,13 +2,16 @@
 // the frames in flight finish and the run still writes its image and stats.
 #pragma once
 
+#include <cstdint>
+
 namespace phantom::apps {
 
 // Installs the handlers (once); until then the signals keep their default action.
 void catchStopSignals();
 // The signal that asked the run to stop, or 0.
 int stopSignal();
-// The exit code of a run stopped by `signal`: 128 + signal, as a shell reports one killed by it.
-int stoppedExitCode(int signal);
+// For a run that a signal stopped after `rendered` of `asked` frames: says so on stderr and returns
+// 128 + signal, the code a shell reports for a process killed by it. 0 when no signal came.
+int reportStop(uint32_t rendered, uint32_t asked);
 
 }  // namespace phantom::apps

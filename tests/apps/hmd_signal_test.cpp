@@ -10,6 +10,7 @@
 #include <csignal>
 #include <fcntl.h>
 #include <thread>
+#include <vector>
 #include <unistd.h>
 
 namespace {
@@ -18,18 +19,22 @@ namespace fs = std::filesystem;
 
 constexpr uint32_t kAskedFrames = 10'000'000;  // far more than it renders before the signal
 
-// Starts phantom-hmd in `dir`, waits until it renders, sends `signal`, and returns the exit status
-// (-1 when it did not end within a minute).
-int runAndSignal(const fs::path& dir, int signal) {
+// Starts phantom-hmd in `dir` with `extra` arguments, waits until it renders, sends `signal`, and
+// returns the exit status (-1 when it did not end within a minute).
+int runAndSignal(const fs::path& dir, int signal, const std::vector<std::string>& extra) {
     const pid_t pid = fork();
     if (pid == 0) {
         const int out = ::open((dir / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         dup2(out, STDOUT_FILENO);
         dup2(out, STDERR_FILENO);
         if (chdir(dir.c_str()) != 0) _exit(127);
-        const std::string frames = std::to_string(kAskedFrames);
-        execl(PHANTOM_HMD_PATH, PHANTOM_HMD_PATH, "--device", "llvmpipe", "--size", "64x48", "--frames", frames.c_str(),
-              "--stats", "stats.json", "--out", "out", static_cast<char*>(nullptr));
+        std::vector<std::string> args{PHANTOM_HMD_PATH, "--device", "llvmpipe", "--frames", std::to_string(kAskedFrames),
+                                      "--stats", "stats.json", "--out", "out"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        std::vector<char*> argv;
+        for (std::string& arg : args) argv.push_back(arg.data());
+        argv.push_back(nullptr);
+        execv(PHANTOM_HMD_PATH, argv.data());
         _exit(127);
     }
     // "device:" is printed once the context is up, just before the frame loop.
@@ -55,9 +60,19 @@ int runAndSignal(const fs::path& dir, int signal) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-void expectStoppedWhole(int signal, const std::string& name) {
-    const auto dir = phantom::testing::freshDirectory("hmd-signal-" + name);
-    EXPECT_EQ(runAndSignal(dir, signal), 128 + signal);
+// A run of the built-in demo at 64x48, or of `scene` (written into the run's directory) at the
+// demo camera's 640x480.
+void expectStoppedWhole(int signal, const std::string& name, const nlohmann::json& scene = nullptr) {
+    const auto dir = phantom::testing::freshDirectory("hmd-signal-" + name + (scene.is_null() ? "" : "-scene"));
+    std::vector<std::string> extra{"--size", "64x48"};
+    int width = 64, height = 48;
+    if (!scene.is_null()) {
+        std::ofstream(dir / "scene.json") << scene.dump(1);
+        extra = {"--scene", (dir / "scene.json").string()};
+        width = 640;
+        height = 480;
+    }
+    EXPECT_EQ(runAndSignal(dir, signal, extra), 128 + signal);
     std::ifstream log(dir / "stdout.txt");
     const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("phantom-hmd: stopped by " + name), std::string::npos) << text;
@@ -68,8 +83,8 @@ void expectStoppedWhole(int signal, const std::string& name) {
     EXPECT_LT(stats["frames"].get<uint64_t>(), kAskedFrames);
     const cv::Mat frame = cv::imread((dir / "out" / "frame.png").string(), cv::IMREAD_UNCHANGED);
     ASSERT_FALSE(frame.empty()) << "out/frame.png is missing or unreadable";
-    EXPECT_EQ(frame.cols, 64);
-    EXPECT_EQ(frame.rows, 48);
+    EXPECT_EQ(frame.cols, width);
+    EXPECT_EQ(frame.rows, height);
     for (const auto& entry : fs::recursive_directory_iterator(dir)) {
         EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << entry.path();
     }
@@ -78,5 +93,13 @@ void expectStoppedWhole(int signal, const std::string& name) {
 TEST(PhantomHmdSignals, SigintStopsAtAFrameBoundaryAndWritesTheOutputs) { expectStoppedWhole(SIGINT, "SIGINT"); }
 
 TEST(PhantomHmdSignals, SigtermStopsAtAFrameBoundaryAndWritesTheOutputs) { expectStoppedWhole(SIGTERM, "SIGTERM"); }
+
+TEST(PhantomHmdSignals, SigtermStopsASceneRunAtAFrameBoundary) {
+    // demo.json's tracked world with nothing virtual in it, so that it needs no bake.
+    std::ifstream in(std::string(PHANTOM_SCENES_DIR) + "/demo.json");
+    nlohmann::json scene = nlohmann::json::parse(in);
+    for (const char* key : {"phantoms", "objects", "receivers", "probe", "lighting"}) scene.erase(key);
+    expectStoppedWhole(SIGTERM, "SIGTERM", scene);
+}
 
 }  // namespace
