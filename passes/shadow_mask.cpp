@@ -6,12 +6,11 @@ namespace phantom::passes {
 
 using namespace phantom::graph;
 
-namespace {
-
-vk::GraphicsPipelineDesc maskDesc(VkFormat depthStencilFormat, VkFormat maskFormat) {
+vk::GraphicsPipelineDesc stencilCountZeroDesc(const std::string& fragmentShader, VkFormat depthStencilFormat,
+                                              VkFormat maskFormat) {
     vk::GraphicsPipelineDesc desc;
     desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "shadow_mask.frag";
+    desc.fragmentShader = fragmentShader;
     desc.colorFormats = {maskFormat};
     desc.depthFormat = desc.stencilFormat = depthStencilFormat;
     desc.stencilTest = true;
@@ -20,11 +19,9 @@ vk::GraphicsPipelineDesc maskDesc(VkFormat depthStencilFormat, VkFormat maskForm
     return desc;
 }
 
-}  // namespace
-
 ShadowMaskPass::ShadowMaskPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat maskFormat)
     : layout_(context, {}, 0, 0, "shadow_mask.layout"),
-      pipeline_(context, layout_, maskDesc(depthStencilFormat, maskFormat), "shadow_mask") {}
+      pipeline_(context, layout_, stencilCountZeroDesc("shadow_mask.frag", depthStencilFormat, maskFormat), "shadow_mask") {}
 
 ResourceRef ShadowMaskPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil, ResourceRef mask) {
     graph.addPass("shadow_mask." + name, QueueClass::Graphics, false, [&](PassBuilder& pass) {

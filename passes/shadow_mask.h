@@ -13,6 +13,11 @@
 
 namespace phantom::passes {
 
+// A full-screen triangle that writes `fragmentShader` into `maskFormat` where the stencil count is
+// 0: the step-4 test this pass and ShadowMaskBitsPass share.
+vk::GraphicsPipelineDesc stencilCountZeroDesc(const std::string& fragmentShader, VkFormat depthStencilFormat,
+                                              VkFormat maskFormat);
+
 class ShadowMaskPass {
 public:
     ShadowMaskPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat maskFormat);

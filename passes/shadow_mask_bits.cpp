@@ -1,6 +1,7 @@
 #include "passes/shadow_mask_bits.h"
 
 #include "engine/graph/execute.h"
+#include "passes/shadow_mask.h"
 
 #include <glm/vec4.hpp>
 
@@ -13,15 +14,9 @@ using namespace phantom::graph;
 namespace {
 
 vk::GraphicsPipelineDesc resolveDesc(VkFormat depthStencilFormat) {
-    vk::GraphicsPipelineDesc desc;
-    desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "shadow_mask_bit.frag";
-    desc.colorFormats = {ShadowMaskBitsPass::kMaskFormat};
+    vk::GraphicsPipelineDesc desc =
+        stencilCountZeroDesc("shadow_mask_bit.frag", depthStencilFormat, ShadowMaskBitsPass::kMaskFormat);
     desc.blend = vk::GraphicsPipelineDesc::Blend::Additive;
-    desc.depthFormat = desc.stencilFormat = depthStencilFormat;
-    desc.stencilTest = true;
-    desc.stencilFront = {VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_COMPARE_OP_EQUAL, 0xff, 0, 0};
-    desc.stencilBack = desc.stencilFront;
     return desc;
 }
 
