@@ -4,6 +4,7 @@
 // the bunny of tests/data and any mesh given as `--bake-mesh PATH`, 1 and 2 threads, 1024 samples (the
 // bunny also 256 and 4096); projection of a 1024x512 probe on the CPU (double) and on the local
 // Vulkan device (lavapipe here).
+#include "engine/bake/parallel_for.h"
 #include "engine/bake/ray_scene.h"
 #include "engine/bake/transfer_bake.h"
 #include "engine/graph/execute.h"
@@ -14,7 +15,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <ctime>
@@ -22,26 +22,11 @@
 #include <limits>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
 
 using namespace phantom;
-
-template <typename PerVertex>
-void forEachVertex(size_t count, unsigned threads, PerVertex&& work) {
-    std::atomic<size_t> next{0};
-    auto run = [&] {
-        for (size_t begin; (begin = next.fetch_add(16)) < count;) {
-            for (size_t v = begin; v < std::min(count, begin + 16); ++v) work(v);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned w = 1; w < threads; ++w) pool.emplace_back(run);
-    run();
-    for (std::thread& t : pool) t.join();
-}
 
 double processCpuSeconds() {
     timespec t{};
@@ -89,7 +74,7 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
             bakeRays += progress.rays.load();
         });
         const double singleSeconds = seconds(singleCpu, [&] {
-            forEachVertex(rays.size(), threads, [&](size_t v) {
+            bake::parallelFor(rays.size(), threads, [&](size_t v) {
                 uint64_t blocked = 0;
                 for (const glm::vec3& d : rays[v].directions) blocked += scene.occluded(rays[v].origin, d, 0.0f, far) ? 1 : 0;
                 blockedSingle[v] = blocked;
@@ -98,7 +83,7 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
         double iterationSeconds = bakeSeconds + singleSeconds;
         for (size_t w = 0; w < widths.size(); ++w) {
             const double packetSeconds = seconds(packetCpu[w], [&] {
-                forEachVertex(rays.size(), threads, [&](size_t v) {
+                bake::parallelFor(rays.size(), threads, [&](size_t v) {
                     std::vector<uint8_t> blocked(rays[v].directions.size());
                     scene.occludedFrom(rays[v].origin, rays[v].directions, 0.0f, far, blocked, widths[w]);
                     uint64_t sum = 0;

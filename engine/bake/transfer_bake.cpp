@@ -1,5 +1,6 @@
 #include "engine/bake/transfer_bake.h"
 
+#include "engine/bake/parallel_for.h"
 #include "engine/sh/basis.h"
 
 #include <algorithm>
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 namespace phantom::bake {
 namespace {
@@ -92,21 +92,6 @@ std::vector<uint32_t> traceOrder(const HemisphereSamples& samples) {
     std::vector<uint32_t> order(samples.tiles.size());
     for (uint32_t i = 0; i < samples.tiles.size(); ++i) order[start[samples.tiles[i]]++] = i;
     return order;
-}
-
-template <typename PerVertex>
-void parallelFor(size_t count, unsigned threads, PerVertex&& work) {
-    const unsigned workers = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-    std::atomic<size_t> next{0};
-    auto run = [&] {
-        for (size_t begin; (begin = next.fetch_add(16)) < count;) {
-            for (size_t i = begin; i < std::min(count, begin + 16); ++i) work(i);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(run);
-    run();
-    for (std::thread& t : pool) t.join();
 }
 
 }  // namespace
