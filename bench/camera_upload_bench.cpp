@@ -61,9 +61,9 @@ Figures measure(vk::Context& context, uint32_t width, uint32_t height, passes::C
     passes::CameraUpload upload(context, width, height, kFramesInFlight, passes::PixelLayout::BGR8);
     passes::FullscreenImagePass background(context, kFrameFormat, 0, "camera_background");
     GraphBuilder graph;
-    const ResourceRef camera = upload.add(graph);
-    const ResourceRef target = graph.createImage("frame_linear", {kFrameFormat, width, height, 1, false});
-    const ResourceRef frame = undistort ? undistort->add(graph, camera, target) : background.add(graph, camera, target);
+    const ImageRef camera = upload.add(graph);
+    const ImageRef target = graph.createImage("frame_linear", {kFrameFormat, width, height, 1, false});
+    const ImageRef frame = undistort ? undistort->add(graph, camera, target) : background.add(graph, camera, target);
     // Stands in for the lighting passes that draw on the frame, so nothing is culled.
     graph.addPass("frame_consumer", QueueClass::Compute, false, [&](PassBuilder& pass) {
         pass.read(frame, Access::SampledCompute);

@@ -54,11 +54,11 @@ GraphDecl bindingGraph(Binder& b, uint32_t count) {
     GraphBuilder graph;
     ImportDesc import;
     import.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    ResourceRef output = graph.importBuffer("output", kBufferBytes, import);
+    BufferRef output = graph.importBuffer("output", kBufferBytes, import);
     for (uint32_t i = 0; i < count; ++i) {
         graph.addPass("bind" + std::to_string(i), QueueClass::Compute, false, [&](PassBuilder& pass) {
             output = pass.write(output, Access::StorageWriteCompute);
-            return [&b, target = output.id, i](PassContext& ctx) {
+            return [&b, target = output, i](PassContext& ctx) {
                 vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, b.pipeline.handle());
                 vk::DescriptorPush()
                     .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(target))

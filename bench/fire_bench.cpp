@@ -60,8 +60,8 @@ Timing measureTime(vk::Context& context, const passes::FireParams& fire, uint32_
     ImportDesc lightsImport;
     lightsImport.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     GraphBuilder graph;
-    const ResourceRef lights = graph.importBuffer("fire_lights", lightBuffers[0].size(), lightsImport);
-    const ResourceRef particles = particlesPass.add(
+    const BufferRef lights = graph.importBuffer("fire_lights", lightBuffers[0].size(), lightsImport);
+    const BufferRef particles = particlesPass.add(
         graph, graph.createBuffer("fire_particles", passes::FireParticlesPass::bufferBytes(fire.particleCount)), fire);
     graph.markOutput(groupsPass.add(graph, particles, lights, fire, groups));
     Executor executor(context, kFramesInFlight);
@@ -108,9 +108,9 @@ Readback readBack(vk::Context& context, const passes::FireParams& fire, uint32_t
     import.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     import.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
     GraphBuilder graph;
-    const ResourceRef particlesImport = graph.importBuffer("fire_particles", particleBuffer.size(), import);
-    const ResourceRef lightsImport = graph.importBuffer("fire_lights", lightBuffer.size(), import);
-    const ResourceRef particles = particlesPass.add(graph, particlesImport, fire);
+    const BufferRef particlesImport = graph.importBuffer("fire_particles", particleBuffer.size(), import);
+    const BufferRef lightsImport = graph.importBuffer("fire_lights", lightBuffer.size(), import);
+    const BufferRef particles = particlesPass.add(graph, particlesImport, fire);
     graph.markOutput(particles);
     graph.markOutput(groupsPass.add(graph, particles, lightsImport, fire, groups));
     Executor executor(context, kFramesInFlight);

@@ -26,8 +26,8 @@ GraphDecl chainGraph(uint32_t count, bool recordCopies) {
     GraphBuilder graph;
     ImportDesc outputImport;
     outputImport.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    ResourceRef output = graph.importBuffer("output", kBufferBytes, outputImport);
-    ResourceRef previous;
+    BufferRef output = graph.importBuffer("output", kBufferBytes, outputImport);
+    BufferRef previous;
     for (uint32_t i = 0; i < count; ++i) {
         const bool async = i % 4 == 3;
         const bool last = i + 1 == count;
@@ -35,13 +35,13 @@ GraphDecl chainGraph(uint32_t count, bool recordCopies) {
                       [&](PassBuilder& pass) -> std::function<void(PassContext&)> {
                           const bool hasSource = i > 0;
                           if (hasSource) pass.read(previous, Access::TransferSrc);
-                          ResourceRef target = last ? output : pass.createBuffer("buffer" + std::to_string(i), kBufferBytes);
-                          ResourceRef written = pass.write(target, Access::TransferDst);
-                          const uint32_t source = hasSource ? previous.id : 0;
+                          BufferRef target = last ? output : pass.createBuffer("buffer" + std::to_string(i), kBufferBytes);
+                          BufferRef written = pass.write(target, Access::TransferDst);
+                          const BufferRef source = hasSource ? previous : BufferRef{};
                           previous = written;
                           if (last) output = written;
                           if (!recordCopies) return nullptr;
-                          return [hasSource, source, destination = written.id](PassContext& ctx) {
+                          return [hasSource, source, destination = written](PassContext& ctx) {
                               if (hasSource) {
                                   VkBufferCopy region{0, 0, kBufferBytes};
                                   vkCmdCopyBuffer(ctx.cmd, ctx.buffer(source), ctx.buffer(destination), 1, &region);
@@ -63,8 +63,8 @@ GraphDecl layeredGraph(uint32_t count) {
     ImportDesc outputImport;
     outputImport.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     const ImageDesc outputDesc{VK_FORMAT_R8G8B8A8_UNORM, 256, 256, 1, false};
-    ResourceRef output = graph.importImage("output", outputDesc, outputImport);
-    std::vector<ResourceRef> drawn;
+    ImageRef output = graph.importImage("output", outputDesc, outputImport);
+    std::vector<ImageRef> drawn;
     for (uint32_t i = 0; i < count; ++i) {
         const bool last = i + 1 == count;
         graph.addPass("pass" + std::to_string(i), QueueClass::Graphics, false, [&](PassBuilder& pass) {
@@ -72,9 +72,9 @@ GraphDecl layeredGraph(uint32_t count) {
                 if (i >= distance) pass.read(drawn[i - distance], Access::SampledFragment);
             }
             const uint32_t side = 64u << (i % 3);
-            ResourceRef target =
+            ImageRef target =
                 last ? output : pass.createImage("image" + std::to_string(i), {VK_FORMAT_R8G8B8A8_UNORM, side, side, 1, false});
-            ResourceRef written = pass.write(target, Access::ColorAttachment, LoadOp::DontCare);
+            ImageRef written = pass.write(target, Access::ColorAttachment, LoadOp::DontCare);
             if (last) output = written;
             drawn.push_back(written);
         });

@@ -137,7 +137,7 @@ struct Figures {
 
 struct MeshBuffers {
     vk::Buffer vertices, indices;
-    ResourceRef vertexRef, indexRef;
+    BufferRef vertexRef, indexRef;
 };
 
 Figures measure(vk::Context& context, const Config& config) {
@@ -246,7 +246,7 @@ Figures measure(vk::Context& context, const Config& config) {
     ImportDesc readbackImport;
     readbackImport.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     readbackImport.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-    const ResourceRef readbackRef = graph.importBuffer("frame_readback", pixels * 4, readbackImport);
+    const BufferRef readbackRef = graph.importBuffer("frame_readback", pixels * 4, readbackImport);
 
     passes::MixedRealityLighting lighting(context, kDepthStencil, kFrame);
     const passes::MixedRealityOutputs out = lighting.add(graph, frame);

@@ -143,12 +143,12 @@ Figures measure(vk::Context& context, const Config& config) {
     GraphBuilder graph;
     ImportDesc storage;
     storage.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    std::vector<ResourceRef> occluderRefs;
+    std::vector<BufferRef> occluderRefs;
     for (const auto& o : occluders) occluderRefs.push_back(graph.importBuffer(o->name(), o->buffer().size(), storage));
     ImportDesc vertexImport;
     vertexImport.bufferUsage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    const ResourceRef triangleRef = graph.importBuffer("scene_triangles", triangleBuffer.size(), vertexImport);
-    ResourceRef depth = graph.createImage("scene_depth_stencil", {kDepthStencil, config.width, config.height, 1, false});
+    const BufferRef triangleRef = graph.importBuffer("scene_triangles", triangleBuffer.size(), vertexImport);
+    ImageRef depth = graph.createImage("scene_depth_stencil", {kDepthStencil, config.width, config.height, 1, false});
     graph.addPass("scene_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(triangleRef, Access::VertexBuffer);
         ClearValue clear{};
@@ -158,7 +158,7 @@ Figures measure(vk::Context& context, const Config& config) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depthPipeline.handle());
             const Push push{clip, glm::vec4(1.0f)};
             vkCmdPushConstants(ctx.cmd, depthLayout.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            const VkBuffer buffer = ctx.buffer(triangleRef.id);
+            const VkBuffer buffer = ctx.buffer(triangleRef);
             const VkDeviceSize offset = 0;
             vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &buffer, &offset);
             vkCmdDraw(ctx.cmd, count, 1, 0, 0);
@@ -166,7 +166,7 @@ Figures measure(vk::Context& context, const Config& config) {
     });
     Figures figures;
     figures.triangles = ball.triangleCount();
-    std::vector<ResourceRef> masks;
+    std::vector<ImageRef> masks;
     double scissorPixels = 0;
     for (uint32_t l = 0; l < config.lights; ++l) {
         const double angle = 2 * std::numbers::pi * l / config.lights;
@@ -187,7 +187,7 @@ Figures measure(vk::Context& context, const Config& config) {
     figures.scissorFraction = scissorPixels / (double(config.width) * config.height * config.lights);
     // Stands in for the lighting passes that read the masks, so nothing is culled.
     graph.addPass("mask_consumer", QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        for (const ResourceRef& mask : masks) pass.read(mask, Access::SampledFragment);
+        for (const ImageRef& mask : masks) pass.read(mask, Access::SampledFragment);
         pass.sideEffect();
     });
 

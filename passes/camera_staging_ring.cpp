@@ -48,10 +48,10 @@ CameraStagingRing::CameraStagingRing(const vk::Context& context, uint32_t width,
     }
 }
 
-graph::ResourceRef CameraStagingRing::import(graph::GraphBuilder& graph) {
+graph::BufferRef CameraStagingRing::import(graph::GraphBuilder& graph) {
     graph::ImportDesc staging;
     staging.bufferUsage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-    const graph::ResourceRef ref = graph.importBuffer("camera_staging", buffers_[0].size(), staging);
+    const graph::BufferRef ref = graph.importBuffer("camera_staging", buffers_[0].size(), staging);
     importId_ = ref.id;
     return ref;
 }

@@ -24,7 +24,7 @@ public:
                       uint32_t bytesPerTexel);
 
     // Declares the staging buffer as an import of `graph` ("camera_staging"); call once per graph.
-    graph::ResourceRef import(graph::GraphBuilder& graph);
+    graph::BufferRef import(graph::GraphBuilder& graph);
     // Fills `slot` with one frame of `height` rows in the ring's layout, `rowBytes` apart. Throws
     // std::invalid_argument for a slot out of range, a null image or rows shorter than the frame's width.
     void write(uint32_t slot, const uint8_t* pixels, size_t rowBytes);

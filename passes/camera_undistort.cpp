@@ -66,7 +66,7 @@ CameraUndistortPass::CameraUndistortPass(const vk::Context& context, uint32_t wi
     }
 }
 
-ResourceRef CameraUndistortPass::add(GraphBuilder& graph, ResourceRef camera, ResourceRef target, const std::string& name) {
+ImageRef CameraUndistortPass::add(GraphBuilder& graph, ImageRef camera, ImageRef target, const std::string& name) {
     const ImageDesc& targetDesc = graph.decl().resources.at(target.id).image;
     const auto pipeline = pipelines_.find(targetDesc.format);
     if (pipeline == pipelines_.end()) {
@@ -80,7 +80,7 @@ ResourceRef CameraUndistortPass::add(GraphBuilder& graph, ResourceRef camera, Re
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(camera, Access::SampledFragment);
         target = pass.write(target, Access::ColorAttachment, LoadOp::DontCare);
-        return [this, source = camera.id, handle = pipeline->second.handle()](PassContext& ctx) {
+        return [this, source = camera, handle = pipeline->second.handle()](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, handle);
             vk::DescriptorPush()
                 .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.view(source),

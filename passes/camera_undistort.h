@@ -31,7 +31,7 @@ public:
     CameraUndistortPass(const vk::Context& context, uint32_t width, uint32_t height,
                         std::span<const float> sourcePositions, std::span<const VkFormat> targetFormats);
     // Throws std::invalid_argument for a target whose format the pass was not built for.
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef camera, graph::ResourceRef target,
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef camera, graph::ImageRef target,
                            const std::string& name = "camera_undistort");
 
 private:

@@ -48,20 +48,20 @@ CameraUpload::~CameraUpload() {
     for (VkImageView view : views_) vkDestroyImageView(device_, view, nullptr);
 }
 
-ResourceRef CameraUpload::add(GraphBuilder& graph) {
-    const ResourceRef staging = staging_.import(graph);
+ImageRef CameraUpload::add(GraphBuilder& graph) {
+    const BufferRef staging = staging_.import(graph);
     ImportDesc import;
     import.imageUsage = kUsage;
     import.queueFamilies = families_;
     // Each frame overwrites the whole image, and the slot's last frame has completed (the host
     // waited for it) before this one is recorded: its earlier content is never needed.
     import.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
-    ResourceRef image = graph.importImage("camera_image", {format_.format, width(), height(), 1, false}, import);
+    ImageRef image = graph.importImage("camera_image", {format_.format, width(), height(), 1, false}, import);
     imageId_ = image.id;
     graph.addPass("camera_upload", QueueClass::Transfer, true, [&](PassBuilder& pass) {
         pass.read(staging, Access::TransferSrc);
         image = pass.write(image, Access::TransferDst);
-        return [source = staging.id, target = image.id, w = width(), h = height()](PassContext& ctx) {
+        return [source = staging, target = image, w = width(), h = height()](PassContext& ctx) {
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.imageExtent = {w, h, 1};

@@ -31,7 +31,7 @@ public:
 
     // Declares the staging buffer and the camera image as imports of `graph` and the copy between
     // them; returns the camera image (sample it for linear RGBA). Call once per graph.
-    graph::ResourceRef add(graph::GraphBuilder& graph);
+    graph::ImageRef add(graph::GraphBuilder& graph);
     // The frame into `slot`'s staging buffer (CameraStagingRing::write).
     void write(uint32_t slot, const uint8_t* pixels, size_t rowBytes) { staging_.write(slot, pixels, rowBytes); }
     // Binds `slot`'s staging buffer and camera image to the imports of the graph last given to add().

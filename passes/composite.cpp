@@ -43,12 +43,12 @@ CompositePass::CompositePass(const vk::Context& context, VkFormat outputFormat, 
       background_(context, layout_, backgroundDesc(outputFormat, viewMask), "composite.background"),
       triangle_(context, layout_, triangleDesc(outputFormat, viewMask), "composite.triangle") {}
 
-ResourceRef CompositePass::add(GraphBuilder& graph, ResourceRef cameraLinear, ResourceRef vertices, ResourceRef output) {
+ImageRef CompositePass::add(GraphBuilder& graph, ImageRef cameraLinear, BufferRef vertices, ImageRef output) {
     graph.addPass("composite", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(cameraLinear, Access::SampledFragment);
         pass.read(vertices, Access::VertexBuffer);
         output = pass.write(output, Access::ColorAttachment, LoadOp::DontCare);
-        return [this, camera = cameraLinear.id, triangle = vertices.id](PassContext& ctx) {
+        return [this, camera = cameraLinear, triangle = vertices](PassContext& ctx) {
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, background_.handle());
             vk::DescriptorPush()

@@ -14,8 +14,8 @@ namespace phantom::passes {
 class CompositePass {
 public:
     CompositePass(const vk::Context& context, VkFormat outputFormat, uint32_t viewMask);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef cameraLinear, graph::ResourceRef vertices,
-                           graph::ResourceRef output);
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef cameraLinear, graph::BufferRef vertices,
+                           graph::ImageRef output);
 
 private:
     vk::Sampler sampler_;

@@ -19,17 +19,17 @@ using LiveTransform = std::function<std::optional<glm::mat4>()>;
 
 // A colour target and the depth buffer it is tested against, after a pass wrote both.
 struct ColorDepth {
-    graph::ResourceRef color;
-    graph::ResourceRef depth;
+    graph::ImageRef color;
+    graph::ImageRef depth;
 };
 
-inline void drawMesh(const graph::PassContext& ctx, graph::ResourceRef positions,
-                     const std::optional<graph::ResourceRef>& indices, uint32_t vertexCount, uint32_t indexCount) {
-    VkBuffer buffer = ctx.buffer(positions.id);
+inline void drawMesh(const graph::PassContext& ctx, graph::BufferRef positions,
+                     const std::optional<graph::BufferRef>& indices, uint32_t vertexCount, uint32_t indexCount) {
+    VkBuffer buffer = ctx.buffer(positions);
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &buffer, &offset);
     if (indices) {
-        vkCmdBindIndexBuffer(ctx.cmd, ctx.buffer(indices->id), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(ctx.cmd, ctx.buffer(*indices), 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(ctx.cmd, indexCount, 1, 0, 0, 0);
     } else {
         vkCmdDraw(ctx.cmd, vertexCount, 1, 0, 0);

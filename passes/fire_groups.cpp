@@ -32,8 +32,8 @@ vk::PipelineLayout twoBufferLayout(const vk::Context& context, uint32_t pushByte
                               pushBytes, VK_SHADER_STAGE_COMPUTE_BIT, name);
 }
 
-void bindTwoBuffers(PassContext& ctx, const vk::PipelineLayout& layout, const vk::Pipeline& pipeline, uint32_t source,
-                    uint32_t target) {
+void bindTwoBuffers(PassContext& ctx, const vk::PipelineLayout& layout, const vk::Pipeline& pipeline, BufferRef source,
+                    BufferRef target) {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
     vk::DescriptorPush()
         .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(source))
@@ -51,7 +51,7 @@ FireGroupsPass::FireGroupsPass(const vk::Context& context)
       particleLightsLayout_(twoBufferLayout(context, sizeof(ParticleLightsPush), "fire_particle_lights.layout")),
       particleLights_(context, particleLightsLayout_, "fire_particle_lights.comp", "fire_particle_lights") {}
 
-ResourceRef FireGroupsPass::add(GraphBuilder& graph, ResourceRef particles, ResourceRef lights, const FireParams& fire,
+BufferRef FireGroupsPass::add(GraphBuilder& graph, BufferRef particles, BufferRef lights, const FireParams& fire,
                                 uint32_t groups, float range) {
     checkFireParams(fire);
     const uint32_t count = fire.particleCount;
@@ -71,7 +71,7 @@ ResourceRef FireGroupsPass::add(GraphBuilder& graph, ResourceRef particles, Reso
         graph.addPass("fire_particle_lights:" + target, QueueClass::Compute, true, [&](PassBuilder& pass) {
             pass.read(particles, Access::StorageReadCompute);
             lights = pass.write(lights, Access::StorageWriteCompute);
-            return [this, source = particles.id, target = lights.id, count, range](PassContext& ctx) {
+            return [this, source = particles, target = lights, count, range](PassContext& ctx) {
                 bindTwoBuffers(ctx, particleLightsLayout_, particleLights_, source, target);
                 const ParticleLightsPush push{count, range};
                 vkCmdPushConstants(ctx.cmd, particleLightsLayout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
@@ -83,12 +83,12 @@ ResourceRef FireGroupsPass::add(GraphBuilder& graph, ResourceRef particles, Reso
     }
 
     const uint32_t chunks = (count + kParticlesPerChunk - 1) / kParticlesPerChunk;
-    ResourceRef partials;
+    BufferRef partials;
     graph.addPass("fire_group_partial:" + target, QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(particles, Access::StorageReadCompute);
         partials = pass.write(pass.createBuffer("fire_group_partials:" + target, VkDeviceSize{chunks} * groups * 2 * sizeof(glm::vec4)),
                               Access::StorageWriteCompute);
-        return [this, source = particles.id, target = partials.id, count, groups, chunks](PassContext& ctx) {
+        return [this, source = particles, target = partials, count, groups, chunks](PassContext& ctx) {
             bindTwoBuffers(ctx, partialLayout_, partial_, source, target);
             const PartialPush push{count, groups};
             vkCmdPushConstants(ctx.cmd, partialLayout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
@@ -98,7 +98,7 @@ ResourceRef FireGroupsPass::add(GraphBuilder& graph, ResourceRef particles, Reso
     graph.addPass("fire_group_reduce:" + target, QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(partials, Access::StorageReadCompute);
         lights = pass.write(lights, Access::StorageWriteCompute);
-        return [this, source = partials.id, target = lights.id, emitter = glm::vec4(fire.emitterPosition, range), groups,
+        return [this, source = partials, target = lights, emitter = glm::vec4(fire.emitterPosition, range), groups,
                 chunks](PassContext& ctx) {
             bindTwoBuffers(ctx, reduceLayout_, reduce_, source, target);
             const ReducePush push{emitter, chunks, groups};

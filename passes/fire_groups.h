@@ -30,7 +30,7 @@ public:
     // Writes the K lights of `fire`'s particles into `lights` (at least bufferBytes(K)). `range`:
     // the lights' range in metres (0: unbounded). Throws std::invalid_argument for K = 0, K > N,
     // kMaxGroups < K < N, or a bad fire.
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef particles, graph::ResourceRef lights,
+    graph::BufferRef add(graph::GraphBuilder& graph, graph::BufferRef particles, graph::BufferRef lights,
                            const FireParams& fire, uint32_t groups, float range = 0.0f);
 
 private:

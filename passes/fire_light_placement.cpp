@@ -23,13 +23,13 @@ FireLightPlacementPass::FireLightPlacementPass(const vk::Context& context)
               sizeof(Push), VK_SHADER_STAGE_COMPUTE_BIT, "fire_light_placement.layout"),
       pipeline_(context, layout_, "fire_light_placement.comp", "fire_light_placement") {}
 
-ResourceRef FireLightPlacementPass::add(GraphBuilder& graph, const std::string& name, ResourceRef fireLights,
-                                        ResourceRef sceneLights, uint32_t count, uint32_t first,
+BufferRef FireLightPlacementPass::add(GraphBuilder& graph, const std::string& name, BufferRef fireLights,
+                                        BufferRef sceneLights, uint32_t count, uint32_t first,
                                         const glm::mat4& worldFromFire) {
     graph.addPass(name, QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(fireLights, Access::StorageReadCompute);
         sceneLights = pass.write(sceneLights, Access::StorageReadWriteCompute);
-        return [this, source = fireLights.id, target = sceneLights.id, push = Push{worldFromFire, count, first}](PassContext& ctx) {
+        return [this, source = fireLights, target = sceneLights, push = Push{worldFromFire, count, first}](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(source))

@@ -18,8 +18,8 @@ namespace phantom::passes {
 class FireLightPlacementPass {
 public:
     explicit FireLightPlacementPass(const vk::Context& context);
-    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef fireLights,
-                           graph::ResourceRef sceneLights, uint32_t count, uint32_t first, const glm::mat4& worldFromFire);
+    graph::BufferRef add(graph::GraphBuilder& graph, const std::string& name, graph::BufferRef fireLights,
+                           graph::BufferRef sceneLights, uint32_t count, uint32_t first, const glm::mat4& worldFromFire);
 
 private:
     vk::PipelineLayout layout_;

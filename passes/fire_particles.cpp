@@ -31,11 +31,11 @@ void FireParticlesPass::setTime(double seconds) {
     time_ = seconds;
 }
 
-ResourceRef FireParticlesPass::add(GraphBuilder& graph, ResourceRef particles, const FireParams& fire) {
+BufferRef FireParticlesPass::add(GraphBuilder& graph, BufferRef particles, const FireParams& fire) {
     checkFireParams(fire);
     graph.addPass("fire_particles:" + graph.decl().resources.at(particles.id).name, QueueClass::Compute, true, [&](PassBuilder& pass) {
         particles = pass.write(particles, Access::StorageWriteCompute);
-        return [this, target = particles.id, fire](PassContext& ctx) {
+        return [this, target = particles, fire](PassContext& ctx) {
             const double lives = time_ / fire.lifetime;
             const Push push{glm::vec4(fire.emitterPosition, fire.emitterRadius),
                             fireLivesElapsed(lives),

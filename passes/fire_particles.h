@@ -22,7 +22,7 @@ public:
 
     // Writes the particles of `fire` into `particles` (at least bufferBytes(N)) every frame, at
     // the time last given to setTime. Throws std::invalid_argument for bad parameters.
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef particles, const FireParams& fire);
+    graph::BufferRef add(graph::GraphBuilder& graph, graph::BufferRef particles, const FireParams& fire);
     // The frame time in seconds (>= 0) the next recorded frames simulate.
     void setTime(double seconds);
 

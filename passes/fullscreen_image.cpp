@@ -26,11 +26,11 @@ FullscreenImagePass::FullscreenImagePass(const vk::Context& context, VkFormat ta
       layout_(context, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}, 0, 0, name + ".layout"),
       pipeline_(context, layout_, pipelineDesc(targetFormat, viewMask), name) {}
 
-ResourceRef FullscreenImagePass::add(GraphBuilder& graph, ResourceRef source, ResourceRef target) {
+ImageRef FullscreenImagePass::add(GraphBuilder& graph, ImageRef source, ImageRef target) {
     graph.addPass(name_, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(source, Access::SampledFragment);
         target = pass.write(target, Access::ColorAttachment, LoadOp::DontCare);
-        return [this, image = source.id](PassContext& ctx) {
+        return [this, image = source](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             vk::DescriptorPush()
                 .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.view(image), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,

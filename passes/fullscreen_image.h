@@ -19,7 +19,7 @@ namespace phantom::passes {
 class FullscreenImagePass {
 public:
     FullscreenImagePass(const vk::Context& context, VkFormat targetFormat, uint32_t viewMask, const std::string& name);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef source, graph::ResourceRef target);
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef source, graph::ImageRef target);
 
 private:
     std::string name_;

@@ -53,7 +53,7 @@ LightShadingPass::LightShadingPass(const vk::Context& context, VkFormat frameFor
                     sizeof(glm::uvec4), VK_SHADER_STAGE_COMPUTE_BIT, "light_gather.layout"),
       gather_(context, gatherLayout_, "light_gather.comp", "light_gather") {}
 
-LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadingInputs& in, ResourceRef frame,
+LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadingInputs& in, ImageRef frame,
                                           bool intermediates) {
     in.mode.validate();
     // The buffer's words: per object its albedo (rgb, one spare word), then the light list, with room
@@ -75,21 +75,21 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
     }
     if (bytes > kUpdateLimit) throw std::invalid_argument("light shading: " + std::to_string(count) + " lights in view, more than the list holds");
 
-    ResourceRef listBuffer = graph.createBuffer("light_list", {bytes});
+    BufferRef listBuffer = graph.createBuffer("light_list", {bytes});
     graph.addPass("light_list", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         listBuffer = pass.write(listBuffer, Access::TransferDst);
-        return [entries, id = listBuffer.id](PassContext& ctx) {
+        return [entries, id = listBuffer](PassContext& ctx) {
             vkCmdUpdateBuffer(ctx.cmd, ctx.buffer(id), 0, entries.size() * sizeof(uint32_t), entries.data());
         };
     });
 
-    ResourceRef gathered = graph.createBuffer("shaded_lights", {kMaxLights * sizeof(GpuLight)});
+    BufferRef gathered = graph.createBuffer("shaded_lights", {kMaxLights * sizeof(GpuLight)});
     graph.addPass("light_gather", QueueClass::Compute, false, [&](PassBuilder& pass) {
         pass.read(in.lights, Access::StorageReadCompute);
         pass.read(listBuffer, Access::StorageReadCompute);
         gathered = pass.write(gathered, Access::StorageWriteCompute);
         const glm::uvec4 push(count, listOffset, 0, 0);
-        return [this, push, l = in.lights.id, listId = listBuffer.id, g = gathered.id](PassContext& ctx) {
+        return [this, push, l = in.lights, listId = listBuffer, g = gathered](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gather_.handle());
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(l))
@@ -121,8 +121,8 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
         const Push push{glm::vec4(in.mode.kind == RealCompositeMode::Kind::Brighten ? 0.0f : 1.0f, in.mode.ambient, 0.0f, 0.0f),
                         glm::vec4(in.objectAmbient, 0.0f), glm::uvec4(count, listOffset, 0, 0)};
         const VkPipeline pipeline = intermediates ? withIntermediates_.handle() : frameOnly_.handle();
-        return [this, push, pipeline, d = in.cameraLinear.id, p = in.surfaces.position.id, n = in.surfaces.normal.id,
-                m = in.surfaces.shadowMask.id, g = gathered.id, listId = listBuffer.id](PassContext& ctx) {
+        return [this, push, pipeline, d = in.cameraLinear, p = in.surfaces.position, n = in.surfaces.normal,
+                m = in.surfaces.shadowMask, g = gathered, listId = listBuffer](PassContext& ctx) {
             const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
             const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);

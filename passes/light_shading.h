@@ -29,9 +29,9 @@
 namespace phantom::passes {
 
 struct LightShadingInputs {
-    graph::ResourceRef cameraLinear;
+    graph::ImageRef cameraLinear;
     LitSurfaceImages surfaces;  // depth unused
-    graph::ResourceRef lights;  // storage buffer of GpuLight
+    graph::BufferRef lights;  // storage buffer of GpuLight
     std::vector<ShadingLight> list;
     size_t listCapacity = 0;  // the list buffer's entries (at least the list's): fixed, so culling keeps the graph's structure
     glm::vec3 objectAmbient{0.0f};
@@ -40,9 +40,9 @@ struct LightShadingInputs {
 };
 
 struct LightShadingOutputs {
-    graph::ResourceRef frame;
-    std::optional<graph::ResourceRef> phantomLight;  // RGBA16F S before the clamp, alpha 1 on phantoms
-    std::optional<graph::ResourceRef> objectColor;   // RGBA16F, alpha 1 on virtual objects
+    graph::ImageRef frame;
+    std::optional<graph::ImageRef> phantomLight;  // RGBA16F S before the clamp, alpha 1 on phantoms
+    std::optional<graph::ImageRef> objectColor;   // RGBA16F, alpha 1 on virtual objects
 };
 
 class LightShadingPass {
@@ -54,7 +54,7 @@ public:
 
     // `intermediates`: also write S and the object colour into new images of the frame's size.
     // Throws std::invalid_argument when the list may hold more than kMaxLights lights.
-    LightShadingOutputs add(graph::GraphBuilder& graph, const LightShadingInputs& inputs, graph::ResourceRef frame,
+    LightShadingOutputs add(graph::GraphBuilder& graph, const LightShadingInputs& inputs, graph::ImageRef frame,
                             bool intermediates);
 
 private:

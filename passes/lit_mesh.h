@@ -20,8 +20,8 @@ struct LitVertex {
 static_assert(sizeof(LitVertex) == 24, "lit_surface.vert's vertex input");
 
 struct LitMesh {
-    graph::ResourceRef vertices;
-    std::optional<graph::ResourceRef> indices;
+    graph::BufferRef vertices;
+    std::optional<graph::BufferRef> indices;
     uint32_t vertexCount = 0;
     uint32_t indexCount = 0;
     glm::mat4 worldFromModel{1.0f};
@@ -52,11 +52,11 @@ inline void recordLitMeshes(const graph::PassContext& ctx, const vk::PipelineLay
         push.material = glm::vec4(0.0f, 0.0f, 0.0f, phantoms ? kLitPhantom : kLitFirstObject + float(m));
         vkCmdPushConstants(ctx.cmd, layout.handle(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(push), &push);
-        VkBuffer buffer = ctx.buffer(mesh.vertices.id);
+        VkBuffer buffer = ctx.buffer(mesh.vertices);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &buffer, &offset);
         if (mesh.indices) {
-            vkCmdBindIndexBuffer(ctx.cmd, ctx.buffer(mesh.indices->id), 0, VK_INDEX_TYPE_UINT32);
+            vkCmdBindIndexBuffer(ctx.cmd, ctx.buffer(*mesh.indices), 0, VK_INDEX_TYPE_UINT32);
             vkCmdDrawIndexed(ctx.cmd, mesh.indexCount, 1, 0, 0, 0);
         } else {
             vkCmdDraw(ctx.cmd, mesh.vertexCount, 1, 0, 0);

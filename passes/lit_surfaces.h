@@ -17,10 +17,10 @@
 namespace phantom::passes {
 
 struct LitSurfaceImages {
-    graph::ResourceRef depthStencil;
-    graph::ResourceRef position;
-    graph::ResourceRef normal;
-    graph::ResourceRef shadowMask;
+    graph::ImageRef depthStencil;
+    graph::ImageRef position;
+    graph::ImageRef normal;
+    graph::ImageRef shadowMask;
 };
 
 class LitSurfacesPass {

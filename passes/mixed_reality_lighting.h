@@ -30,7 +30,7 @@
 namespace phantom::passes {
 
 struct LightingOccluder {
-    graph::ResourceRef buffer;               // the occluder's buffer imported into the graph (storage)
+    graph::BufferRef buffer;               // the occluder's buffer imported into the graph (storage)
     const ShadowOccluder* occluder = nullptr;  // outlives the graph
     glm::mat4 worldFromModel{1.0f};
     WorldBounds bounds;  // world space: chooses z-pass or z-fail
@@ -38,7 +38,7 @@ struct LightingOccluder {
 
 struct MixedRealityFrame {
     std::vector<GpuLight> lights;  // the records the light buffer holds, in its order
-    graph::ResourceRef lightBuffer;  // storage buffer of GpuLight
+    graph::BufferRef lightBuffer;  // storage buffer of GpuLight
     std::vector<LitMesh> phantoms;
     std::vector<LitMesh> objects;
     std::vector<LightingOccluder> occluders;
@@ -51,15 +51,15 @@ struct MixedRealityFrame {
     glm::vec3 focus{0.0f};  // where the light budget measures contributions: the phantoms' bounds centre
     glm::vec3 objectAmbient{0.0f};  // ambient irradiance / pi at the virtual objects
     RealCompositeMode mode;
-    graph::ResourceRef cameraLinear;  // D: a sampled image that yields linear values, same size as the view
-    graph::ResourceRef frame;          // the composite's target
+    graph::ImageRef cameraLinear;  // D: a sampled image that yields linear values, same size as the view
+    graph::ImageRef frame;          // the composite's target
     bool intermediates = false;        // also write S and the object colour (the outputs below)
 };
 
 struct MixedRealityOutputs {
-    graph::ResourceRef frame;
-    std::optional<graph::ResourceRef> phantomLight;  // with intermediates: S (RGBA16F, before the clamp)
-    std::optional<graph::ResourceRef> objectColor;   // with intermediates: lit virtual objects (alpha: coverage)
+    graph::ImageRef frame;
+    std::optional<graph::ImageRef> phantomLight;  // with intermediates: S (RGBA16F, before the clamp)
+    std::optional<graph::ImageRef> objectColor;   // with intermediates: lit virtual objects (alpha: coverage)
     std::vector<bool> shadowed;       // per light: given shadow volumes this frame
     std::vector<bool> culled;         // per light: misses the view, not in the shading pass's list
 };

@@ -28,7 +28,7 @@ PhantomDepthPass::PhantomDepthPass(const vk::Context& context, VkFormat depthFor
     : layout_(context, {}, sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "phantom_depth.layout"),
       pipeline_(context, layout_, pipelineDesc(depthFormat), "phantom_depth") {}
 
-ResourceRef PhantomDepthPass::add(GraphBuilder& graph, ResourceRef depth, std::vector<PhantomMesh> phantoms) {
+ImageRef PhantomDepthPass::add(GraphBuilder& graph, ImageRef depth, std::vector<PhantomMesh> phantoms) {
     graph.addPass("phantom_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         for (const PhantomMesh& phantom : phantoms) {
             pass.read(phantom.positions, Access::VertexBuffer);

@@ -15,8 +15,8 @@
 namespace phantom::passes {
 
 struct PhantomMesh {
-    graph::ResourceRef positions;  // vec4 per vertex
-    std::optional<graph::ResourceRef> indices;
+    graph::BufferRef positions;  // vec4 per vertex
+    std::optional<graph::BufferRef> indices;
     uint32_t vertexCount = 0;
     uint32_t indexCount = 0;
     LiveTransform transform;
@@ -25,7 +25,7 @@ struct PhantomMesh {
 class PhantomDepthPass {
 public:
     PhantomDepthPass(const vk::Context& context, VkFormat depthFormat);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef depth, std::vector<PhantomMesh> phantoms);
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef depth, std::vector<PhantomMesh> phantoms);
 
 private:
     vk::PipelineLayout layout_;

@@ -28,7 +28,7 @@ PlaneIrradiancePass::PlaneIrradiancePass(const vk::Context& context)
               sizeof(Push), VK_SHADER_STAGE_COMPUTE_BIT, "plane_irradiance.layout"),
       pipeline_(context, layout_, "plane_irradiance.comp", "plane_irradiance") {}
 
-ResourceRef PlaneIrradiancePass::add(GraphBuilder& graph, ResourceRef lights, uint32_t lightCount, ResourceRef irradiance,
+BufferRef PlaneIrradiancePass::add(GraphBuilder& graph, BufferRef lights, uint32_t lightCount, BufferRef irradiance,
                                      const PlaneGrid& grid) {
     if (grid.width == 0 || grid.height == 0) {
         throw std::invalid_argument("plane irradiance: grid " + std::to_string(grid.width) + "x" +
@@ -38,7 +38,7 @@ ResourceRef PlaneIrradiancePass::add(GraphBuilder& graph, ResourceRef lights, ui
     graph.addPass("plane_irradiance:" + graph.decl().resources.at(irradiance.id).name, QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(lights, Access::StorageReadCompute);
         irradiance = pass.write(irradiance, Access::StorageWriteCompute);
-        return [this, source = lights.id, target = irradiance.id, lightCount, grid](PassContext& ctx) {
+        return [this, source = lights, target = irradiance, lightCount, grid](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(source))

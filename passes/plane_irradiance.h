@@ -28,8 +28,8 @@ public:
 
     static VkDeviceSize bufferBytes(const PlaneGrid& grid) { return VkDeviceSize{grid.width} * grid.height * 16; }
 
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef lights, uint32_t lightCount,
-                           graph::ResourceRef irradiance, const PlaneGrid& grid);
+    graph::BufferRef add(graph::GraphBuilder& graph, graph::BufferRef lights, uint32_t lightCount,
+                           graph::BufferRef irradiance, const PlaneGrid& grid);
 
 private:
     vk::PipelineLayout layout_;

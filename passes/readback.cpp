@@ -6,12 +6,12 @@ namespace phantom::passes {
 
 using namespace phantom::graph;
 
-ResourceRef addReadback(GraphBuilder& graph, const std::string& name, ResourceRef image, ResourceRef buffer,
+BufferRef addReadback(GraphBuilder& graph, const std::string& name, ImageRef image, BufferRef buffer,
                         VkImageAspectFlagBits aspect) {
     graph.addPass(name, QueueClass::Transfer, false, [&](PassBuilder& pass) {
         pass.read(image, Access::TransferSrc);
         buffer = pass.write(buffer, Access::TransferDst);
-        return [source = image.id, target = buffer.id, aspect](PassContext& ctx) {
+        return [source = image, target = buffer, aspect](PassContext& ctx) {
             const vk::ImageInfo& info = ctx.imageInfo(source);
             VkBufferImageCopy region{};
             region.imageSubresource = {static_cast<VkImageAspectFlags>(aspect), 0, 0, info.layers};

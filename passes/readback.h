@@ -9,7 +9,7 @@
 
 namespace phantom::passes {
 
-graph::ResourceRef addReadback(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef image,
-                               graph::ResourceRef buffer, VkImageAspectFlagBits aspect = VK_IMAGE_ASPECT_COLOR_BIT);
+graph::BufferRef addReadback(graph::GraphBuilder& graph, const std::string& name, graph::ImageRef image,
+                               graph::BufferRef buffer, VkImageAspectFlagBits aspect = VK_IMAGE_ASPECT_COLOR_BIT);
 
 }  // namespace phantom::passes

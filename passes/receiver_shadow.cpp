@@ -40,7 +40,7 @@ ReceiverShadowPass::ReceiverShadowPass(const vk::Context& context, VkFormat colo
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "receiver_shadow.layout"),
       pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat), "receiver_shadow") {}
 
-void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, ResourceRef lighting, uint32_t bands) const {
+void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, BufferRef lighting, uint32_t bands) const {
     if (bands < 1 || bands > receiver.bakedBands) {
         throw std::invalid_argument("receiver lighting order " + std::to_string(bands) + " is outside 1.." +
                                     std::to_string(receiver.bakedBands));
@@ -51,11 +51,11 @@ void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, Re
     pass.read(lighting, Access::StorageReadGraphics);
 }
 
-void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, uint32_t lighting,
+void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, BufferRef lighting,
                                 const glm::mat4& transform, uint32_t bands) const {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vk::DescriptorPush()
-        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake.id))
+        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
         .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
     const Push push{transform, bands, receiver.bakedBands * receiver.bakedBands};
@@ -63,13 +63,13 @@ void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver
     drawMesh(ctx, receiver.positions, receiver.indices, receiver.vertexCount, receiver.indexCount);
 }
 
-ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, const Receiver& receiver,
-                                    ResourceRef lighting, const glm::mat4& transform, uint32_t bands) {
+ImageRef ReceiverShadowPass::add(GraphBuilder& graph, ImageRef target, const Receiver& receiver,
+                                    BufferRef lighting, const glm::mat4& transform, uint32_t bands) {
     if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument("receiver_shadow: a pass with depth is added with addLive");
     graph.addPass("receiver_shadow", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         declare(pass, receiver, lighting, bands);
         target = pass.write(target, Access::ColorAttachment);
-        return [this, receiver, lighting = lighting.id, transform, bands](PassContext& ctx) {
+        return [this, receiver, lighting = lighting, transform, bands](PassContext& ctx) {
             record(ctx, receiver, lighting, transform, bands);
         };
     });
@@ -77,14 +77,14 @@ ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, con
 }
 
 ColorDepth ReceiverShadowPass::addLive(GraphBuilder& graph, ColorDepth target, const Receiver& receiver,
-                                       ResourceRef lighting, LiveTransform transform, uint32_t bands,
+                                       BufferRef lighting, LiveTransform transform, uint32_t bands,
                                        const std::string& name) {
     if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         declare(pass, receiver, lighting, bands);
         target.color = pass.write(target.color, Access::ColorAttachment);
         pass.read(target.depth, Access::DepthRead);
-        return [this, receiver, lighting = lighting.id, transform = std::move(transform), bands](PassContext& ctx) {
+        return [this, receiver, lighting = lighting, transform = std::move(transform), bands](PassContext& ctx) {
             if (const std::optional<glm::mat4> now = transform()) record(ctx, receiver, lighting, *now, bands);
         };
     });

@@ -20,9 +20,9 @@
 namespace phantom::passes {
 
 struct Receiver {
-    graph::ResourceRef positions;
-    std::optional<graph::ResourceRef> indices;
-    graph::ResourceRef bake;  // 1 + 2 x coefficients floats per vertex (phantom-bake --receiver)
+    graph::BufferRef positions;
+    std::optional<graph::BufferRef> indices;
+    graph::BufferRef bake;  // 1 + 2 x coefficients floats per vertex (phantom-bake --receiver)
     uint32_t vertexCount = 0;
     uint32_t indexCount = 0;
     uint32_t bakedBands = 0;
@@ -31,16 +31,16 @@ struct Receiver {
 class ReceiverShadowPass {
 public:
     ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat = VK_FORMAT_UNDEFINED);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
-                           graph::ResourceRef lighting, const glm::mat4& transform, uint32_t bands);
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef target, const Receiver& receiver,
+                           graph::BufferRef lighting, const glm::mat4& transform, uint32_t bands);
     // Tested against the phantoms' depth, with this frame's transform asked for while recording
     // (nothing drawn without one).
-    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const Receiver& receiver, graph::ResourceRef lighting,
+    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const Receiver& receiver, graph::BufferRef lighting,
                        LiveTransform transform, uint32_t bands, const std::string& name);
 
 private:
-    void declare(graph::PassBuilder& pass, const Receiver& receiver, graph::ResourceRef lighting, uint32_t bands) const;
-    void record(const graph::PassContext& ctx, const Receiver& receiver, uint32_t lighting, const glm::mat4& transform,
+    void declare(graph::PassBuilder& pass, const Receiver& receiver, graph::BufferRef lighting, uint32_t bands) const;
+    void record(const graph::PassContext& ctx, const Receiver& receiver, graph::BufferRef lighting, const glm::mat4& transform,
                 uint32_t bands) const;
 
     VkFormat depthFormat_;

@@ -35,17 +35,17 @@ ShProjectionPass::ShProjectionPass(const vk::Context& context, uint32_t framesIn
       reduce_(context, reduceLayout_, "sh_project_reduce.comp", "sh_project_reduce"),
       slotVersion_(framesInFlight, 0) {}
 
-ResourceRef ShProjectionPass::add(GraphBuilder& graph, ResourceRef probe, ResourceRef coefficients, uint32_t width,
+BufferRef ShProjectionPass::add(GraphBuilder& graph, ImageRef probe, BufferRef coefficients, uint32_t width,
                                   uint32_t height, uint32_t bands) {
     if (bands < 1 || bands > kMaxBands) throw std::invalid_argument("GPU SH projection supports 1..8 bands");
     if (width < 2 || height < 2) throw std::invalid_argument("GPU SH projection needs a probe of at least 2x2");
     const uint32_t groups = (width * height + kTexelsPerGroup - 1) / kTexelsPerGroup;
-    ResourceRef partials;
+    BufferRef partials;
     graph.addPass("sh_project_partial", QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(probe, Access::SampledCompute);
         partials = pass.write(pass.createBuffer("sh_partials", VkDeviceSize{groups} * kMaxBands * kMaxBands * 16),
                               Access::StorageWriteCompute);
-        return [this, probe = probe.id, target = partials.id, width, height, bands, groups](PassContext& ctx) {
+        return [this, probe = probe, target = partials, width, height, bands, groups](PassContext& ctx) {
             projectingThisFrame_ = slotVersion_.at(ctx.slot) != probeVersion_;
             if (!projectingThisFrame_) return;
             slotVersion_[ctx.slot] = probeVersion_;
@@ -64,7 +64,7 @@ ResourceRef ShProjectionPass::add(GraphBuilder& graph, ResourceRef probe, Resour
     graph.addPass("sh_project_reduce", QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(partials, Access::StorageReadCompute);
         coefficients = pass.write(coefficients, Access::StorageWriteCompute);
-        return [this, source = partials.id, target = coefficients.id, bands, groups](PassContext& ctx) {
+        return [this, source = partials, target = coefficients, bands, groups](PassContext& ctx) {
             if (!projectingThisFrame_) return;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reduce_.handle());
             vk::DescriptorPush()

@@ -21,7 +21,7 @@ public:
     static constexpr uint32_t kMaxBands = 8;
 
     ShProjectionPass(const vk::Context& context, uint32_t framesInFlight);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef probe, graph::ResourceRef coefficients,
+    graph::BufferRef add(graph::GraphBuilder& graph, graph::ImageRef probe, graph::BufferRef coefficients,
                            uint32_t width, uint32_t height, uint32_t bands);
     // Call when the probe image's content changed (before the frame that uses it).
     void probeChanged() { ++probeVersion_; }

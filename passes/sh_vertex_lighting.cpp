@@ -49,11 +49,11 @@ void ShVertexLightingPass::checkBands(const ShObject& object, const ShDraw& draw
     }
 }
 
-void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, uint32_t lighting, const ShDraw& draw,
+void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, BufferRef lighting, const ShDraw& draw,
                                   const glm::mat4& transform) const {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vk::DescriptorPush()
-        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer.id))
+        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
         .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
     const Push push{transform, glm::vec4(draw.albedo, 1.0f), draw.bands, object.transferStride};
@@ -63,7 +63,7 @@ void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object
 
 namespace {
 
-void declareInputs(PassBuilder& pass, const ShObject& object, ResourceRef lighting) {
+void declareInputs(PassBuilder& pass, const ShObject& object, BufferRef lighting) {
     pass.read(object.positions, Access::VertexBuffer);
     if (object.indices) pass.read(*object.indices, Access::IndexBuffer);
     pass.read(object.transfer, Access::StorageReadGraphics);
@@ -72,14 +72,14 @@ void declareInputs(PassBuilder& pass, const ShObject& object, ResourceRef lighti
 
 }  // namespace
 
-ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, const ShObject& object,
-                                      ResourceRef lighting, const ShDraw& draw, LoadOp load, const std::string& name) {
+ImageRef ShVertexLightingPass::add(GraphBuilder& graph, ImageRef target, const ShObject& object,
+                                      BufferRef lighting, const ShDraw& draw, LoadOp load, const std::string& name) {
     checkBands(object, draw);
     if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": a pass with depth is added with addLive");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         declareInputs(pass, object, lighting);
         target = pass.write(target, Access::ColorAttachment, load, ClearValue{{0, 0, 0, 1}});
-        return [this, object, lighting = lighting.id, draw](PassContext& ctx) {
+        return [this, object, lighting = lighting, draw](PassContext& ctx) {
             record(ctx, object, lighting, draw, draw.transform);
         };
     });
@@ -87,7 +87,7 @@ ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, c
 }
 
 ColorDepth ShVertexLightingPass::addLive(GraphBuilder& graph, ColorDepth target, const ShObject& object,
-                                         ResourceRef lighting, const ShDraw& draw, LiveTransform transform,
+                                         BufferRef lighting, const ShDraw& draw, LiveTransform transform,
                                          const std::string& name) {
     checkBands(object, draw);
     if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
@@ -95,7 +95,7 @@ ColorDepth ShVertexLightingPass::addLive(GraphBuilder& graph, ColorDepth target,
         declareInputs(pass, object, lighting);
         target.color = pass.write(target.color, Access::ColorAttachment);
         target.depth = pass.write(target.depth, Access::DepthStencilAttachment);
-        return [this, object, lighting = lighting.id, draw, transform = std::move(transform)](PassContext& ctx) {
+        return [this, object, lighting = lighting, draw, transform = std::move(transform)](PassContext& ctx) {
             if (const std::optional<glm::mat4> now = transform()) record(ctx, object, lighting, draw, *now);
         };
     });

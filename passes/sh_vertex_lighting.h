@@ -19,9 +19,9 @@
 namespace phantom::passes {
 
 struct ShObject {
-    graph::ResourceRef positions;  // vec4 per vertex
-    std::optional<graph::ResourceRef> indices;  // uint32
-    graph::ResourceRef transfer;
+    graph::BufferRef positions;  // vec4 per vertex
+    std::optional<graph::BufferRef> indices;  // uint32
+    graph::BufferRef transfer;
     uint32_t vertexCount = 0;
     uint32_t indexCount = 0;
     uint32_t transferStride = 0;  // floats per vertex (the baked order squared)
@@ -38,16 +38,16 @@ class ShVertexLightingPass {
 public:
     ShVertexLightingPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
                          VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const ShObject& object,
-                           graph::ResourceRef lighting, const ShDraw& draw,
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef target, const ShObject& object,
+                           graph::BufferRef lighting, const ShDraw& draw,
                            graph::LoadOp load = graph::LoadOp::Load, const std::string& name = "sh_vertex_lighting");
     // Drawn depth-tested against `depth` (the phantoms' depth: real objects hide virtual ones),
     // with this frame's transform asked for while recording; `draw.transform` is unused.
-    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const ShObject& object, graph::ResourceRef lighting,
+    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const ShObject& object, graph::BufferRef lighting,
                        const ShDraw& draw, LiveTransform transform, const std::string& name);
 
 private:
-    void record(const graph::PassContext& ctx, const ShObject& object, uint32_t lighting, const ShDraw& draw,
+    void record(const graph::PassContext& ctx, const ShObject& object, graph::BufferRef lighting, const ShDraw& draw,
                 const glm::mat4& transform) const;
     static void checkBands(const ShObject& object, const ShDraw& draw);
 

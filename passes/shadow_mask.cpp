@@ -23,7 +23,7 @@ ShadowMaskPass::ShadowMaskPass(const vk::Context& context, VkFormat depthStencil
     : layout_(context, {}, 0, 0, "shadow_mask.layout"),
       pipeline_(context, layout_, stencilCountZeroDesc("shadow_mask.frag", depthStencilFormat, maskFormat), "shadow_mask") {}
 
-ResourceRef ShadowMaskPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil, ResourceRef mask) {
+ImageRef ShadowMaskPass::add(GraphBuilder& graph, const std::string& name, ImageRef depthStencil, ImageRef mask) {
     graph.addPass("shadow_mask." + name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(depthStencil, Access::DepthRead);
         mask = pass.write(mask, Access::ColorAttachment, LoadOp::Clear, ClearValue{});

@@ -21,8 +21,8 @@ vk::GraphicsPipelineDesc stencilCountZeroDesc(const std::string& fragmentShader,
 class ShadowMaskPass {
 public:
     ShadowMaskPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat maskFormat);
-    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
-                           graph::ResourceRef mask);
+    graph::ImageRef add(graph::GraphBuilder& graph, const std::string& name, graph::ImageRef depthStencil,
+                           graph::ImageRef mask);
 
 private:
     vk::PipelineLayout layout_;

@@ -26,8 +26,8 @@ ShadowMaskBitsPass::ShadowMaskBitsPass(const vk::Context& context, VkFormat dept
     : layout_(context, {}, sizeof(glm::vec4), VK_SHADER_STAGE_FRAGMENT_BIT, "shadow_mask_bits.layout"),
       resolve_(context, layout_, resolveDesc(depthStencilFormat), "shadow_mask_bits") {}
 
-ResourceRef ShadowMaskBitsPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil,
-                                    ResourceRef mask, const PixelRect& scissor, uint32_t slot) {
+ImageRef ShadowMaskBitsPass::add(GraphBuilder& graph, const std::string& name, ImageRef depthStencil,
+                                    ImageRef mask, const PixelRect& scissor, uint32_t slot) {
     if (slot >= kSlots) {
         throw std::invalid_argument("shadow mask: slot " + std::to_string(slot) + " of light '" + name +
                                     "' is past the mask's " + std::to_string(kSlots));

@@ -32,8 +32,8 @@ public:
     ShadowMaskBitsPass(const vk::Context& context, VkFormat depthStencilFormat);
 
     // Throws std::invalid_argument when `slot` is not below kSlots.
-    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
-                           graph::ResourceRef mask, const PixelRect& scissor, uint32_t slot);
+    graph::ImageRef add(graph::GraphBuilder& graph, const std::string& name, graph::ImageRef depthStencil,
+                           graph::ImageRef mask, const PixelRect& scissor, uint32_t slot);
 
 private:
     vk::PipelineLayout layout_;

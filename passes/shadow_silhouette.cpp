@@ -91,7 +91,7 @@ uint64_t ShadowSilhouettePass::volumeCapacity(const ShadowOccluder& occluder) co
     return std::min(occluder.maxVolumeVertices(), maxStorageVertices_);
 }
 
-ShadowVolume ShadowSilhouettePass::add(GraphBuilder& graph, const std::string& name, ResourceRef occluderBuffer,
+ShadowVolume ShadowSilhouettePass::add(GraphBuilder& graph, const std::string& name, BufferRef occluderBuffer,
                                        const ShadowOccluder& occluder, const ShadowLight& light,
                                        const glm::mat4& worldFromModel, bool caps) {
     validateShadowLight(light, name);
@@ -99,7 +99,7 @@ ShadowVolume ShadowSilhouettePass::add(GraphBuilder& graph, const std::string& n
     graph.addPass("shadow_volume_reset." + name, QueueClass::Compute, true, [&](PassBuilder& pass) {
         volume.drawCommand = pass.write(pass.createBuffer("shadow_volume_draw." + name, 4 * sizeof(uint32_t)),
                                         Access::StorageWriteCompute);
-        return [this, command = volume.drawCommand.id](PassContext& ctx) {
+        return [this, command = volume.drawCommand](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reset_.handle());
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(command))
@@ -116,8 +116,8 @@ ShadowVolume ShadowSilhouettePass::add(GraphBuilder& graph, const std::string& n
         const Push push{worldFromModel, homogeneousLight(light), occluder.triangleCount(), occluder.edgeCount(),
                         caps ? 1u : 0u, static_cast<uint32_t>(capacity)};
         const uint32_t threads = occluder.triangleCount() + occluder.edgeCount();
-        return [this, &occluder, input = occluderBuffer.id, vertices = volume.vertices.id,
-                command = volume.drawCommand.id, push, threads](PassContext& ctx) {
+        return [this, &occluder, input = occluderBuffer, vertices = volume.vertices,
+                command = volume.drawCommand, push, threads](PassContext& ctx) {
             const VkBuffer source = ctx.buffer(input);
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
             vk::DescriptorPush()

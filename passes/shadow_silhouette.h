@@ -56,8 +56,8 @@ private:
 
 // What the stencil pass draws: vertices and the indirect command that counts them.
 struct ShadowVolume {
-    graph::ResourceRef vertices;
-    graph::ResourceRef drawCommand;
+    graph::BufferRef vertices;
+    graph::BufferRef drawCommand;
 };
 
 class ShadowSilhouettePass {
@@ -70,7 +70,7 @@ public:
     // The volume buffer holds the worst case, or as many vertices as one storage buffer binding may
     // (maxStorageBufferRange) when that is less; geometry past it is dropped, never written out of
     // bounds (a real silhouette is far smaller than the worst case).
-    ShadowVolume add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef occluderBuffer,
+    ShadowVolume add(graph::GraphBuilder& graph, const std::string& name, graph::BufferRef occluderBuffer,
                      const ShadowOccluder& occluder, const ShadowLight& light, const glm::mat4& worldFromModel,
                      bool caps);
 

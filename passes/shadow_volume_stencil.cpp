@@ -52,7 +52,7 @@ ShadowVolumeStencilPass::ShadowVolumeStencilPass(const vk::Context& context, VkF
       zPass_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZPass, false), "shadow_volume_zpass"),
       zFail_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZFail, depthClamp_), "shadow_volume_zfail") {}
 
-ResourceRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil,
+ImageRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& name, ImageRef depthStencil,
                                          std::span<const ShadowVolume> volumes, const glm::mat4& clipFromWorld,
                                          StencilMode mode, const PixelRect& scissor, bool clearStencil) {
     graph.addPass("shadow_volume_stencil." + name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
@@ -74,10 +74,10 @@ ResourceRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string&
             const Push push{clipFromWorld, glm::vec4(0.0f)};
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
             for (const ShadowVolume& volume : drawn) {
-                const VkBuffer vertices = ctx.buffer(volume.vertices.id);
+                const VkBuffer vertices = ctx.buffer(volume.vertices);
                 const VkDeviceSize offset = 0;
                 vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &vertices, &offset);
-                vkCmdDrawIndirect(ctx.cmd, ctx.buffer(volume.drawCommand.id), 0, 1, sizeof(VkDrawIndirectCommand));
+                vkCmdDrawIndirect(ctx.cmd, ctx.buffer(volume.drawCommand), 0, 1, sizeof(VkDrawIndirectCommand));
             }
         };
     });

@@ -30,7 +30,7 @@ public:
 
     // `clipFromWorld`: the camera's projection (infinite far plane) times its view matrix, the same
     // transform the scene depth was drawn with. An empty scissor draws nothing.
-    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
+    graph::ImageRef add(graph::GraphBuilder& graph, const std::string& name, graph::ImageRef depthStencil,
                            std::span<const ShadowVolume> volumes, const glm::mat4& clipFromWorld, StencilMode mode,
                            const PixelRect& scissor, bool clearStencil);
 

@@ -19,11 +19,11 @@ SpinTrianglePass::SpinTrianglePass(const vk::Context& context)
               VK_SHADER_STAGE_COMPUTE_BIT, "spin_triangle.layout"),
       pipeline_(context, layout_, "spin_triangle.comp", "spin_triangle") {}
 
-ResourceRef SpinTrianglePass::add(GraphBuilder& graph, const SpinTriangle& triangle) {
-    ResourceRef vertices;
+BufferRef SpinTrianglePass::add(GraphBuilder& graph, const SpinTriangle& triangle) {
+    BufferRef vertices;
     graph.addPass("spin_triangle", QueueClass::Compute, true, [&](PassBuilder& pass) {
         vertices = pass.write(pass.createBuffer("triangle_vertices", 3 * 4 * sizeof(float)), Access::StorageWriteCompute);
-        return [this, target = vertices.id, triangle](PassContext& ctx) {
+        return [this, target = vertices, triangle](PassContext& ctx) {
             Push push{{triangle.centerX, triangle.centerY}, triangle.radius,
                       triangle.radiansPerFrame * static_cast<float>(ctx.frameIndex)};
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());

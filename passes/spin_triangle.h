@@ -22,7 +22,7 @@ struct SpinTriangle {
 class SpinTrianglePass {
 public:
     explicit SpinTrianglePass(const vk::Context& context);
-    graph::ResourceRef add(graph::GraphBuilder& graph, const SpinTriangle& triangle);
+    graph::BufferRef add(graph::GraphBuilder& graph, const SpinTriangle& triangle);
 
 private:
     vk::PipelineLayout layout_;

@@ -173,3 +173,20 @@ target_compile_definitions(phantom_bad_input_tests PRIVATE PHANTOM_HMD_PATH="$<T
   PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
 add_dependencies(phantom_bad_input_tests phantom-hmd phantom-bake phantom-trace phantom-conformance)
 gtest_discover_tests(phantom_bad_input_tests DISCOVERY_TIMEOUT 60)
+
+# Typed handles: passing a buffer handle where an image is wanted (or the reverse) must not compile.
+# Each misuse in graph/handle_kind/use_handle.cpp is built by its test and must fail with an error
+# naming the handle types; the same file without a misuse must build, so none passes by accident.
+# The builds share this build tree, hence the lock.
+set(handle_kind_cases right_kinds buffer_as_image image_as_buffer buffer_written_as_image)
+foreach(misuse RANGE 3)
+  list(GET handle_kind_cases ${misuse} name)
+  add_library(graph_handle_${name} OBJECT EXCLUDE_FROM_ALL graph/handle_kind/use_handle.cpp)
+  target_link_libraries(graph_handle_${name} PRIVATE phantom_graph)
+  target_compile_definitions(graph_handle_${name} PRIVATE PHANTOM_MISUSE=${misuse})
+  add_test(NAME graph_handle_${name} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target graph_handle_${name})
+  set_tests_properties(graph_handle_${name} PROPERTIES RESOURCE_LOCK build_tree)
+  if(misuse GREATER 0)
+    set_tests_properties(graph_handle_${name} PROPERTIES PASS_REGULAR_EXPRESSION "error[^\n]*(BufferRef|ImageRef|ResourceHandle)")
+  endif()
+endforeach()

@@ -15,16 +15,16 @@ using namespace phantom::graph;
 
 std::vector<float> runCameraFrame(
     vk::Context& context, passes::CameraUpload& upload, const uint8_t* pixels, size_t rowBytes,
-    const std::function<ResourceRef(GraphBuilder&, ResourceRef camera, ResourceRef target)>& draw) {
+    const std::function<ImageRef(GraphBuilder&, ImageRef camera, ImageRef target)>& draw) {
     const uint32_t width = upload.width(), height = upload.height();
     const size_t texels = size_t{width} * height;
     vk::Buffer readback(context, {texels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}},
                         "camera_path.readback");
     GraphBuilder graph;
-    const ResourceRef camera = upload.add(graph);
-    const ResourceRef target =
+    const ImageRef camera = upload.add(graph);
+    const ImageRef target =
         draw(graph, camera, graph.createImage("camera_path.target", {VK_FORMAT_R16G16B16A16_SFLOAT, width, height, 1, false}));
-    const ResourceRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
+    const BufferRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
     graph.markOutput(passes::addReadback(graph, "readback", target, readbackRef));
     Executor executor(context, 2);
     executor.setGraph(graph.take());

@@ -16,7 +16,7 @@ namespace phantom::conformance {
 // the target's texels as float RGBA, row-major.
 std::vector<float> runCameraFrame(
     vk::Context& context, passes::CameraUpload& upload, const uint8_t* pixels, size_t rowBytes,
-    const std::function<graph::ResourceRef(graph::GraphBuilder&, graph::ResourceRef camera, graph::ResourceRef target)>& draw);
+    const std::function<graph::ImageRef(graph::GraphBuilder&, graph::ImageRef camera, graph::ImageRef target)>& draw);
 
 // The exact sRGB decode (IEC 61966-2-1) of an 8-bit value, in double.
 double srgbToLinear(uint8_t encoded);

@@ -18,12 +18,12 @@ CaseResult runAliasedTransients(vk::Context& context) {
     vk::Buffer outB(context, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}}, "out_b");
     FillPatternPass fill(context);
     GraphBuilder graph;
-    ResourceRef outARef = graph.importBuffer("out_a", bytes, readbackImport());
-    ResourceRef outBRef = graph.importBuffer("out_b", bytes, readbackImport());
+    BufferRef outARef = graph.importBuffer("out_a", bytes, readbackImport());
+    BufferRef outBRef = graph.importBuffer("out_b", bytes, readbackImport());
     const ImageDesc desc{VK_FORMAT_R8G8B8A8_UINT, width, height, 1, false};
-    ResourceRef a = fill.add(graph, "fill_a", graph.createImage("a", desc), 11);
+    ImageRef a = fill.add(graph, "fill_a", graph.createImage("a", desc), 11);
     graph.markOutput(passes::addReadback(graph, "copy_a", a, outARef));
-    ResourceRef b = fill.add(graph, "fill_b", graph.createImage("b", desc), 22);
+    ImageRef b = fill.add(graph, "fill_b", graph.createImage("b", desc), 22);
     graph.markOutput(passes::addReadback(graph, "copy_b", b, outBRef));
     CompiledGraph compiled = runOneFrame(context, graph.take(), [&](Executor& executor) {
         executor.bindBuffer(outARef.id, outA.handle());

@@ -27,9 +27,9 @@ CaseResult runAsyncComputeFeedsVertexStage(vk::Context& context) {
     passes::SpinTrianglePass compute(context);
     FlatTrianglePass draw(context);
     GraphBuilder graph;
-    ResourceRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
-    ResourceRef vertices = compute.add(graph, spin);
-    ResourceRef target = draw.add(graph, vertices, graph.createImage("target", {kColorFormat, width, height, 1, false}));
+    BufferRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
+    BufferRef vertices = compute.add(graph, spin);
+    ImageRef target = draw.add(graph, vertices, graph.createImage("target", {kColorFormat, width, height, 1, false}));
     graph.markOutput(passes::addReadback(graph, "readback", target, readbackRef));
     CompiledGraph compiled = runOneFrame(context, graph.take(),
                                          [&](Executor& executor) { executor.bindBuffer(readbackRef.id, readback.handle()); });

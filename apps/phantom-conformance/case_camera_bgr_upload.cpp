@@ -74,7 +74,7 @@ CaseResult runCameraBgrUploadEveryFormat(vk::Context& context) {
         }
     }
     passes::FullscreenImagePass draw(context, VK_FORMAT_R16G16B16A16_SFLOAT, 0, "camera_background");
-    const auto drawInto = [&](GraphBuilder& graph, ResourceRef camera, ResourceRef target) {
+    const auto drawInto = [&](GraphBuilder& graph, ImageRef camera, ImageRef target) {
         return draw.add(graph, camera, target);
     };
 

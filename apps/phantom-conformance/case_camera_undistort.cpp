@@ -72,10 +72,10 @@ CaseResult runCameraUndistortMatchesOpenCv(vk::Context& context) {
 
     const std::vector<float> decoded = runCameraFrame(
         context, upload, crop.data, crop.step[0],
-        [&](GraphBuilder& graph, ResourceRef camera, ResourceRef target) { return draw.add(graph, camera, target); });
+        [&](GraphBuilder& graph, ImageRef camera, ImageRef target) { return draw.add(graph, camera, target); });
     const std::vector<float> undistorted = runCameraFrame(
         context, upload, crop.data, crop.step[0],
-        [&](GraphBuilder& graph, ResourceRef camera, ResourceRef target) { return undistort.add(graph, camera, target); });
+        [&](GraphBuilder& graph, ImageRef camera, ImageRef target) { return undistort.add(graph, camera, target); });
 
     cv::Mat linear(kCropHeight, kCropWidth, CV_32FC4);
     double decodeError = 0, decodeExcess = -1.0;

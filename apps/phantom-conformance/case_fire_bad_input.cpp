@@ -33,7 +33,7 @@ CaseResult runFireBadInput(vk::Context& context) {
     passes::FireGroupsPass groupsPass(context);
     const auto groupsOf = [&](const passes::FireParams& fire, uint32_t groups) {
         graph::GraphBuilder graph;
-        const graph::ResourceRef particles = graph.createBuffer("particles", 32);
+        const graph::BufferRef particles = graph.createBuffer("particles", 32);
         groupsPass.add(graph, particles, graph.createBuffer("lights", 64), fire, groups);
     };
     const auto particlesOf = [&](const passes::FireParams& fire) {

@@ -28,11 +28,11 @@ FlatTrianglePass::FlatTrianglePass(const vk::Context& context)
     : layout_(context, {}, sizeof(DrawPush), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, "flat.layout"),
       pipeline_(context, layout_, flatDesc(), "flat") {}
 
-ResourceRef FlatTrianglePass::add(GraphBuilder& graph, ResourceRef vertices, ResourceRef target) {
+ImageRef FlatTrianglePass::add(GraphBuilder& graph, BufferRef vertices, ImageRef target) {
     graph.addPass("draw_triangle", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(vertices, Access::VertexBuffer);
         target = pass.write(target, Access::ColorAttachment, LoadOp::Clear, ClearValue{{0, 0, 0, 1}});
-        return [this, buffer = vertices.id](PassContext& ctx) {
+        return [this, buffer = vertices](PassContext& ctx) {
             DrawPush push{glm::mat4(1.0f), glm::vec4(1.0f)};
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -51,10 +51,10 @@ FillPatternPass::FillPatternPass(const vk::Context& context)
               VK_SHADER_STAGE_COMPUTE_BIT, "fill_pattern.layout"),
       pipeline_(context, layout_, "fill_pattern.comp", "fill_pattern") {}
 
-ResourceRef FillPatternPass::add(GraphBuilder& graph, const std::string& name, ResourceRef target, uint32_t seed) {
+ImageRef FillPatternPass::add(GraphBuilder& graph, const std::string& name, ImageRef target, uint32_t seed) {
     graph.addPass(name, QueueClass::Compute, false, [&](PassBuilder& pass) {
         target = pass.write(target, Access::StorageWriteCompute);
-        return [this, image = target.id, seed](PassContext& ctx) {
+        return [this, image = target, seed](PassContext& ctx) {
             const vk::ImageInfo& info = ctx.imageInfo(image);
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
             vk::DescriptorPush()

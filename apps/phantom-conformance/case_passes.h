@@ -14,7 +14,7 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 class FlatTrianglePass {
 public:
     explicit FlatTrianglePass(const vk::Context& context);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef vertices, graph::ResourceRef target);
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::BufferRef vertices, graph::ImageRef target);
 
 private:
     vk::PipelineLayout layout_;
@@ -25,7 +25,7 @@ private:
 class FillPatternPass {
 public:
     explicit FillPatternPass(const vk::Context& context);
-    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef target,
+    graph::ImageRef add(graph::GraphBuilder& graph, const std::string& name, graph::ImageRef target,
                            uint32_t seed);
 
 private:

@@ -48,11 +48,11 @@ public:
                   "tag_quads.layout"),
           pipeline_(context, layout_, desc(), "tag_quads") {}
 
-    ResourceRef add(GraphBuilder& graph, ResourceRef corners, ResourceRef target, std::vector<glm::mat4> transforms) {
+    ImageRef add(GraphBuilder& graph, BufferRef corners, ImageRef target, std::vector<glm::mat4> transforms) {
         graph.addPass("tag_quads", QueueClass::Graphics, false, [&](PassBuilder& pass) {
             pass.read(corners, Access::VertexBuffer);
             target = pass.write(target, Access::ColorAttachment, LoadOp::Clear, ClearValue{{0, 0, 0, 0}});
-            return [this, buffer = corners.id, transforms = std::move(transforms)](PassContext& ctx) {
+            return [this, buffer = corners, transforms = std::move(transforms)](PassContext& ctx) {
                 vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
                 VkBuffer handle = ctx.buffer(buffer);
                 VkDeviceSize offset = 0;
@@ -148,9 +148,9 @@ CaseResult runPhantomQuadsCoverDuckietownTags(vk::Context& context) {
     GraphBuilder graph;
     ImportDesc vertexImport;
     vertexImport.bufferUsage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    const ResourceRef vertexRef = graph.importBuffer("tag_corners", vertexBuffer.size(), vertexImport);
-    const ResourceRef readbackRef = graph.importBuffer("mask_readback", maskBytes, readbackImport());
-    const ResourceRef mask = quads.add(graph, vertexRef,
+    const BufferRef vertexRef = graph.importBuffer("tag_corners", vertexBuffer.size(), vertexImport);
+    const BufferRef readbackRef = graph.importBuffer("mask_readback", maskBytes, readbackImport());
+    const ImageRef mask = quads.add(graph, vertexRef,
                                        graph.createImage("mask", {VK_FORMAT_R8G8B8A8_UNORM, kWidth, kHeight, 1, false}),
                                        std::move(transforms));
     graph.markOutput(passes::addReadback(graph, "read_mask", mask, readbackRef));

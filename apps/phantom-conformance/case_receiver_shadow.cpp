@@ -79,9 +79,9 @@ CaseResult runReceiverShadowAttenuation(vk::Context& context) {
     receiver.vertexCount = static_cast<uint32_t>(positions.size());
     receiver.indexCount = static_cast<uint32_t>(indices.size());
     receiver.bakedBands = 3;
-    const ResourceRef lightingRef = graph.importBuffer("lighting", lightingBuffer.size(), storageImport);
-    const ResourceRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
-    ResourceRef image = graph.createImage("camera", {kFloatTarget, kSize, kSize, 1, false});
+    const BufferRef lightingRef = graph.importBuffer("lighting", lightingBuffer.size(), storageImport);
+    const BufferRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
+    ImageRef image = graph.createImage("camera", {kFloatTarget, kSize, kSize, 1, false});
     graph.addPass("camera", QueueClass::Graphics, false, [&](PassBuilder& p) {
         image = p.write(image, Access::ColorAttachment, LoadOp::Clear, ClearValue{{kCamera.r, kCamera.g, kCamera.b, 1.0f}});
     });

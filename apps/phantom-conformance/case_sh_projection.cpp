@@ -43,9 +43,9 @@ CaseResult runShProjectionGpuMatchesCpu(vk::Context& context) {
     coefficientImport.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     coefficientImport.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
     coefficientImport.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-    const ResourceRef probeRef =
+    const ImageRef probeRef =
         graph.importImage("probe", {VK_FORMAT_R32G32B32A32_SFLOAT, probe.width, probe.height, 1, false}, probeImport);
-    const ResourceRef coefficientRef = graph.importBuffer("coefficients", bytes, coefficientImport);
+    const BufferRef coefficientRef = graph.importBuffer("coefficients", bytes, coefficientImport);
     graph.markOutput(projection.add(graph, probeRef, coefficientRef, probe.width, probe.height, bands));
 
     Executor executor(context, 2);

@@ -71,13 +71,13 @@ CaseResult runShVertexLightingBunny(vk::Context& context) {
     object.vertexCount = vertices;
     object.transferStride = 9;
     object.bakedBands = 3;
-    const ResourceRef lightingRef = graph.importBuffer("lighting", lightingBuffer.size(), storageImport);
-    const ResourceRef fullRef = graph.importBuffer("read_full", imageBytes, readbackImport());
-    const ResourceRef lowRef = graph.importBuffer("read_low", imageBytes, readbackImport());
+    const BufferRef lightingRef = graph.importBuffer("lighting", lightingBuffer.size(), storageImport);
+    const BufferRef fullRef = graph.importBuffer("read_full", imageBytes, readbackImport());
+    const BufferRef lowRef = graph.importBuffer("read_low", imageBytes, readbackImport());
     const ImageDesc targetDesc{kFloatTarget, kGridWidth, height, 1, false};
-    ResourceRef full = pass.add(graph, graph.createImage("full", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 3},
+    ImageRef full = pass.add(graph, graph.createImage("full", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 3},
                                 LoadOp::Clear, "sh_lighting_order3");
-    ResourceRef low = pass.add(graph, graph.createImage("low", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 2},
+    ImageRef low = pass.add(graph, graph.createImage("low", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 2},
                                LoadOp::Clear, "sh_lighting_order2");
     graph.markOutput(passes::addReadback(graph, "read_full", full, fullRef));
     graph.markOutput(passes::addReadback(graph, "read_low", low, lowRef));

@@ -34,7 +34,7 @@ CaseResult runShadowBadGeometry(vk::Context& context) {
     graph::GraphBuilder graph;
     graph::ImportDesc storage;
     storage.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    const graph::ResourceRef ref = graph.importBuffer("one_triangle", triangle.buffer().size(), storage);
+    const graph::BufferRef ref = graph.importBuffer("one_triangle", triangle.buffer().size(), storage);
     const passes::ShadowLight nanLight{passes::ShadowLight::Kind::Point,
                                        {0.0f, std::numeric_limits<float>::quiet_NaN(), 0.0f}, 0.0f};
     const std::string nan = errorOf([&] { silhouettes.add(graph, "lamp", ref, triangle, nanLight, glm::mat4(1.0f), false); });

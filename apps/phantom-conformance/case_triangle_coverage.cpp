@@ -56,9 +56,9 @@ CaseResult runTriangleCoverage(vk::Context& context) {
     GraphBuilder graph;
     ImportDesc vertexImport;
     vertexImport.bufferUsage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    ResourceRef vertexRef = graph.importBuffer("vertices", vertices.size(), vertexImport);
-    ResourceRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
-    ResourceRef target = draw.add(graph, vertexRef, graph.createImage("target", {kColorFormat, width, height, 1, false}));
+    BufferRef vertexRef = graph.importBuffer("vertices", vertices.size(), vertexImport);
+    BufferRef readbackRef = graph.importBuffer("readback", readback.size(), readbackImport());
+    ImageRef target = draw.add(graph, vertexRef, graph.createImage("target", {kColorFormat, width, height, 1, false}));
     graph.markOutput(passes::addReadback(graph, "readback", target, readbackRef));
     runOneFrame(context, graph.take(), [&](Executor& executor) {
         executor.bindBuffer(vertexRef.id, vertices.handle());

@@ -143,7 +143,7 @@ CaseResult runTwoSidedStencil(vk::Context& context) {
     volumeDesc.stencilBack.passOp = VK_STENCIL_OP_DECREMENT_AND_WRAP;
     vk::Pipeline volumePipeline(context, layout, volumeDesc, "box_stencil");
 
-    auto draw = [&](const vk::Pipeline& pipeline, uint32_t vertexBuffer, uint32_t count) {
+    auto draw = [&](const vk::Pipeline& pipeline, BufferRef vertexBuffer, uint32_t count) {
         return [&pipeline, &layout, viewProjection, vertexBuffer, count](PassContext& ctx) {
             Push push{viewProjection, glm::vec4(1.0f)};
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
@@ -158,21 +158,21 @@ CaseResult runTwoSidedStencil(vk::Context& context) {
     GraphBuilder graph;
     ImportDesc vertexImport;
     vertexImport.bufferUsage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    ResourceRef floorRef = graph.importBuffer("floor", floorBuffer.size(), vertexImport);
-    ResourceRef boxRef = graph.importBuffer("box", boxBuffer.size(), vertexImport);
-    ResourceRef readbackRef = graph.importBuffer("stencil_readback", readback.size(), readbackImport());
-    ResourceRef depth = graph.createImage("depth_stencil", {format, width, height, 1, false});
+    BufferRef floorRef = graph.importBuffer("floor", floorBuffer.size(), vertexImport);
+    BufferRef boxRef = graph.importBuffer("box", boxBuffer.size(), vertexImport);
+    BufferRef readbackRef = graph.importBuffer("stencil_readback", readback.size(), readbackImport());
+    ImageRef depth = graph.createImage("depth_stencil", {format, width, height, 1, false});
     ClearValue clear{};
     clear.depthStencil = {1.0f, 0};
     graph.addPass("floor_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(floorRef, Access::VertexBuffer);
         depth = pass.write(depth, Access::DepthStencilAttachment, LoadOp::Clear, clear);
-        return draw(floorPipeline, floorRef.id, static_cast<uint32_t>(floor.size()));
+        return draw(floorPipeline, floorRef, static_cast<uint32_t>(floor.size()));
     });
     graph.addPass("box_stencil", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(boxRef, Access::VertexBuffer);
         depth = pass.write(depth, Access::DepthReadStencilWrite);
-        return draw(volumePipeline, boxRef.id, static_cast<uint32_t>(box.size()));
+        return draw(volumePipeline, boxRef, static_cast<uint32_t>(box.size()));
     });
     graph.markOutput(passes::addReadback(graph, "copy_stencil", depth, readbackRef, VK_IMAGE_ASPECT_STENCIL_BIT));
     runOneFrame(context, graph.take(), [&](Executor& executor) {

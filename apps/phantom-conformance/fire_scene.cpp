@@ -73,21 +73,21 @@ FireFrame runFireFrame(vk::Context& context, const passes::FireParams& fire, dou
 
     GraphBuilder graph;
     std::vector<std::pair<uint32_t, const vk::Buffer*>> bindings;
-    const ResourceRef particlesImport =
+    const BufferRef particlesImport =
         graph.importBuffer("fire_particles", particleBuffer->size(), storageReadback());
     bindings.emplace_back(particlesImport.id, particleBuffer.get());
-    const ResourceRef particles = particlesPass.add(graph, particlesImport, fire);
+    const BufferRef particles = particlesPass.add(graph, particlesImport, fire);
     graph.markOutput(particles);
     for (uint32_t groups : groupCounts) {
         const std::string suffix = "_k" + std::to_string(groups);
         lightBuffers.push_back(hostBuffer(passes::FireGroupsPass::bufferBytes(groups), "fire_lights" + suffix));
-        const ResourceRef lightsImport = graph.importBuffer("fire_lights" + suffix, lightBuffers.back()->size(), storageReadback());
+        const BufferRef lightsImport = graph.importBuffer("fire_lights" + suffix, lightBuffers.back()->size(), storageReadback());
         bindings.emplace_back(lightsImport.id, lightBuffers.back().get());
-        const ResourceRef lights = groupsPass.add(graph, particles, lightsImport, fire, groups);
+        const BufferRef lights = groupsPass.add(graph, particles, lightsImport, fire, groups);
         graph.markOutput(lights);
         if (!measureFloor) continue;
         irradianceBuffers.push_back(hostBuffer(passes::PlaneIrradiancePass::bufferBytes(grid), "floor_irradiance" + suffix));
-        const ResourceRef irradianceImport =
+        const BufferRef irradianceImport =
             graph.importBuffer("floor_irradiance" + suffix, irradianceBuffers.back()->size(), storageReadback());
         bindings.emplace_back(irradianceImport.id, irradianceBuffers.back().get());
         graph.markOutput(irradiancePass.add(graph, lights, groups, irradianceImport, grid));

@@ -66,7 +66,7 @@ std::vector<uint16_t> cameraImage(uint32_t width, uint32_t height, std::vector<g
 
 struct MeshBuffers {
     vk::Buffer vertices, indices;
-    ResourceRef vertexRef, indexRef;
+    BufferRef vertexRef, indexRef;
 };
 
 MeshBuffers uploadMesh(vk::Context& context, GraphBuilder& graph, const scene::Mesh& mesh, const std::string& name) {
@@ -162,7 +162,7 @@ LightingRun renderLighting(vk::Context& context, const LightingCaseScene& s) {
     std::vector<MeshBuffers> meshes;
     std::vector<std::unique_ptr<passes::ShadowOccluder>> occluders;
     std::vector<scene::ShadowCaster> casters;
-    std::vector<ResourceRef> occluderRefs;
+    std::vector<BufferRef> occluderRefs;
     const auto addMesh = [&](const scene::Mesh& mesh, const glm::vec3& color, bool phantom, const std::string& name) {
         meshes.push_back(uploadMesh(context, graph, mesh, name));
         const passes::LitMesh lit{meshes.back().vertexRef, meshes.back().indexRef, 0,
@@ -202,9 +202,9 @@ LightingRun renderLighting(vk::Context& context, const LightingCaseScene& s) {
     vk::Buffer frameReadback(context, {pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}}, "frame_readback");
     vk::Buffer lightReadback(context, {pixels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}}, "s_readback");
     vk::Buffer objectReadback(context, {pixels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}}, "object_readback");
-    const ResourceRef frameRef = graph.importBuffer("frame_readback", frameReadback.size(), readbackImport());
-    const ResourceRef lightRef = graph.importBuffer("s_readback", lightReadback.size(), readbackImport());
-    const ResourceRef objectRef = graph.importBuffer("object_readback", objectReadback.size(), readbackImport());
+    const BufferRef frameRef = graph.importBuffer("frame_readback", frameReadback.size(), readbackImport());
+    const BufferRef lightRef = graph.importBuffer("s_readback", lightReadback.size(), readbackImport());
+    const BufferRef objectRef = graph.importBuffer("object_readback", objectReadback.size(), readbackImport());
 
     const passes::MixedRealityOutputs out = lighting.add(graph, frame);
     run.shadowed = out.shadowed;

@@ -145,18 +145,18 @@ ShadowMaskRun renderShadowMasks(vk::Context& context, const ShadowScene& sceneDe
     GraphBuilder graph;
     ImportDesc storage;
     storage.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    std::vector<ResourceRef> occluderRefs;
+    std::vector<BufferRef> occluderRefs;
     for (const auto& occluder : occluders) {
         occluderRefs.push_back(graph.importBuffer(occluder->name(), occluder->buffer().size(), storage));
     }
     ImportDesc vertexImport;
     vertexImport.bufferUsage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    const ResourceRef triangleRef = graph.importBuffer("scene_triangles", triangleBuffer.size(), vertexImport);
-    std::vector<ResourceRef> readbackRefs;
+    const BufferRef triangleRef = graph.importBuffer("scene_triangles", triangleBuffer.size(), vertexImport);
+    std::vector<BufferRef> readbackRefs;
     for (size_t l = 0; l < readbacks.size(); ++l) {
         readbackRefs.push_back(graph.importBuffer("shadow_mask_readback" + std::to_string(l), readbacks[l].size(), readbackImport()));
     }
-    ResourceRef depth = graph.createImage("scene_depth_stencil", {format, width, height, 1, false});
+    ImageRef depth = graph.createImage("scene_depth_stencil", {format, width, height, 1, false});
     graph.addPass("scene_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(triangleRef, Access::VertexBuffer);
         ClearValue clear{};
@@ -166,7 +166,7 @@ ShadowMaskRun renderShadowMasks(vk::Context& context, const ShadowScene& sceneDe
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depthPipeline.handle());
             const Push push{clip, glm::vec4(1.0f)};
             vkCmdPushConstants(ctx.cmd, depthLayout.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            const VkBuffer buffer = ctx.buffer(triangleRef.id);
+            const VkBuffer buffer = ctx.buffer(triangleRef);
             const VkDeviceSize offset = 0;
             vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &buffer, &offset);
             vkCmdDraw(ctx.cmd, count, 1, 0, 0);
@@ -185,7 +185,7 @@ ShadowMaskRun renderShadowMasks(vk::Context& context, const ShadowScene& sceneDe
         const std::string name = "light" + std::to_string(l);
         run.scissors.push_back(passes::lightScissor(view, light));
         depth = stencil.add(graph, name, depth, volumes, clip, mode, run.scissors.back(), true);
-        ResourceRef mask = graph.createImage("shadow_mask." + name, {kMaskFormat, width, height, 1, false});
+        ImageRef mask = graph.createImage("shadow_mask." + name, {kMaskFormat, width, height, 1, false});
         mask = maskPass.add(graph, name, depth, mask);
         graph.markOutput(passes::addReadback(graph, "copy_shadow_mask." + name, mask, readbackRefs[l]));
     }

@@ -35,13 +35,13 @@ DemoFrame::DemoFrame(vk::Context& context, const DemoSize& size, uint32_t frames
 
 GraphDecl DemoFrame::buildGraph() {
     GraphBuilder graph(size_.views);
-    ResourceRef outputRef = outputs_.importOutput(graph);
-    ResourceRef readbackRef = outputs_.importReadback(graph);
+    ImageRef outputRef = outputs_.importOutput(graph);
+    BufferRef readbackRef = outputs_.importReadback(graph);
 
-    ResourceRef camera = camera_.add(graph);
-    ResourceRef triangle = spin_.add(graph, passes::SpinTriangle{});
-    ResourceRef composited = composite_.add(graph, camera, triangle, outputRef);
-    ResourceRef read = passes::addReadback(graph, "readback", composited, readbackRef);
+    ImageRef camera = camera_.add(graph);
+    BufferRef triangle = spin_.add(graph, passes::SpinTriangle{});
+    ImageRef composited = composite_.add(graph, camera, triangle, outputRef);
+    BufferRef read = passes::addReadback(graph, "readback", composited, readbackRef);
     graph.markOutput(read);
     return graph.take();
 }

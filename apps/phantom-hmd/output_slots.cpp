@@ -25,21 +25,21 @@ OutputSlots::OutputSlots(const vk::Context& context, uint32_t width, uint32_t he
     }
 }
 
-ResourceRef OutputSlots::importOutput(GraphBuilder& graph) {
+ImageRef OutputSlots::importOutput(GraphBuilder& graph) {
     ImportDesc output;
     output.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     output.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
-    const ResourceRef ref = graph.importImage("output", {kOutputFormat, width_, height_, 1, views_ > 1}, output);
+    const ImageRef ref = graph.importImage("output", {kOutputFormat, width_, height_, 1, views_ > 1}, output);
     outputId_ = ref.id;
     return ref;
 }
 
-ResourceRef OutputSlots::importReadback(GraphBuilder& graph) {
+BufferRef OutputSlots::importReadback(GraphBuilder& graph) {
     ImportDesc readback;
     readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     readback.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
     readback.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-    const ResourceRef ref = graph.importBuffer("readback", slots_[0].readback.size(), readback);
+    const BufferRef ref = graph.importBuffer("readback", slots_[0].readback.size(), readback);
     readbackId_ = ref.id;
     return ref;
 }

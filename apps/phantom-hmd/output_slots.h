@@ -20,8 +20,8 @@ public:
     OutputSlots(const vk::Context& context, uint32_t width, uint32_t height, uint32_t views, uint32_t slots);
 
     // Declares "output" (the colour target, multiview when views > 1) and "readback".
-    graph::ResourceRef importOutput(graph::GraphBuilder& graph);
-    graph::ResourceRef importReadback(graph::GraphBuilder& graph);
+    graph::ImageRef importOutput(graph::GraphBuilder& graph);
+    graph::BufferRef importReadback(graph::GraphBuilder& graph);
     void bind(graph::Executor& executor, uint32_t slot) const;
     // sRGB RGBA8, view after view; valid once the slot's frame completed.
     const uint8_t* readback(uint32_t slot) const;

@@ -153,11 +153,11 @@ passes::LiveTransform SceneFrame::transformOf(const glm::mat4& worldFromModel) c
     };
 }
 
-ResourceRef SceneFrame::importStatic(GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
+BufferRef SceneFrame::importStatic(GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
                                      VkBufferUsageFlags usage) {
     ImportDesc desc;
     desc.bufferUsage = usage;
-    const ResourceRef ref = graph.importBuffer(name, buffer.size(), desc);
+    const BufferRef ref = graph.importBuffer(name, buffer.size(), desc);
     staticImports_.push_back({ref.id, buffer.handle()});
     return ref;
 }
@@ -166,17 +166,17 @@ GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
     GraphBuilder graph;
     staticImports_.clear();
     viewFromWorld_ = state.viewFromWorld ? std::optional<glm::mat4>(glm::mat4(*state.viewFromWorld)) : std::nullopt;
-    const ResourceRef outputRef = outputs_.importOutput(graph);
-    const ResourceRef readbackRef = outputs_.importReadback(graph);
+    const ImageRef outputRef = outputs_.importOutput(graph);
+    const BufferRef readbackRef = outputs_.importReadback(graph);
 
-    const ResourceRef camera = camera_.add(graph);
-    ResourceRef out;
+    const ImageRef camera = camera_.add(graph);
+    ImageRef out;
     if (!state.viewFromWorld || (!lighting_ && !environmentDrawsOnCamera())) {
         out = addRealWorld(graph, camera, outputRef, true);
     } else {
         // The virtual lights' composite samples the camera image itself unless something drew on it
         // or it needs undistorting first.
-        ResourceRef real = camera;
+        ImageRef real = camera;
         if (environmentDrawsOnCamera() || undistort_) {
             real = addRealWorld(graph, camera, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, false}),
                                 false);
@@ -193,14 +193,14 @@ bool SceneFrame::environmentDrawsOnCamera() const {
 }
 
 // The camera image drawn over `target`: decoded by its view as it is sampled, undistorted where asked.
-ResourceRef SceneFrame::addRealWorld(GraphBuilder& graph, ResourceRef camera, ResourceRef target, bool intoOutput) {
+ImageRef SceneFrame::addRealWorld(GraphBuilder& graph, ImageRef camera, ImageRef target, bool intoOutput) {
     if (undistort_) return undistort_->add(graph, camera, target);
     return (intoOutput ? cameraToOutput_ : background_).add(graph, camera, target);
 }
 
 // Environment lighting: the receivers' phantom shadows on the camera pixels, and (without virtual
 // lights) the SH-lit objects depth-tested against the phantoms.
-ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
+ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame) {
     if (!receivers_.empty() || !objects_.empty()) {
         std::vector<passes::PhantomMesh> phantoms;
         for (size_t i = 0; i < phantoms_.size(); ++i) {
@@ -223,7 +223,7 @@ ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
             receiver.vertexCount = mesh.vertexCount;
             receiver.indexCount = mesh.indexCount;
             receiver.bakedBands = r.bakedBands;
-            const ResourceRef lighting = importStatic(graph, "receiver" + std::to_string(i) + ".lighting", r.lighting,
+            const BufferRef lighting = importStatic(graph, "receiver" + std::to_string(i) + ".lighting", r.lighting,
                                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
             target = receiverShadow_.addLive(graph, target, receiver, lighting, mesh.transform, static_cast<uint32_t>(bands_),
                                              "receiver_shadow." + std::to_string(i));
@@ -240,7 +240,7 @@ ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
             object.indexCount = o.mesh.indexCount;
             object.transferStride = o.stride;
             object.bakedBands = o.bakedBands;
-            const ResourceRef lighting = importStatic(graph, name + ".lighting", o.lighting, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+            const BufferRef lighting = importStatic(graph, name + ".lighting", o.lighting, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
             const passes::ShDraw draw{glm::mat4(1.0f), o.albedo, static_cast<uint32_t>(bands_)};
             target = shLighting_.addLive(graph, target, object, lighting, draw, transformOf(o.mesh.worldFromModel),
                                          "sh_vertex_lighting." + std::to_string(i));
@@ -253,12 +253,12 @@ ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
 
 // The paper's virtual lights and shadows (passes/mixed_reality_lighting.h) over the camera image
 // the receivers already darkened, with the fires' group lights placed into this frame's light buffer.
-ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameState& state, ResourceRef camera,
-                                         ResourceRef output) {
+ImageRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameState& state, ImageRef camera,
+                                         ImageRef output) {
     ImportDesc lightImport;
     lightImport.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     lightImport.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT};
-    ResourceRef lights = graph.importBuffer("lights", lightBuffers_[0].size(), lightImport);
+    BufferRef lights = graph.importBuffer("lights", lightBuffers_[0].size(), lightImport);
     lightBufferId_ = lights.id;
 
     passes::MixedRealityFrame mr;
@@ -269,10 +269,10 @@ ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameSt
     for (size_t f = 0; f < assets_.fires.size(); ++f) {
         const SceneFire& fire = assets_.fires[f];
         const std::string name = "fire" + std::to_string(f);
-        const ResourceRef particles = fireParticles_->add(
+        const BufferRef particles = fireParticles_->add(
             graph, graph.createBuffer(name + ".particles", {passes::FireParticlesPass::bufferBytes(fire.params.particleCount)}),
             fire.params);
-        const ResourceRef groups = fireGroups_->add(
+        const BufferRef groups = fireGroups_->add(
             graph, particles, graph.createBuffer(name + ".lights", {passes::FireGroupsPass::bufferBytes(fire.groups)}),
             fire.params, fire.groups);
         lights = firePlacement_->add(graph, name + ".placement", groups, lights, fire.groups,

@@ -87,14 +87,14 @@ private:
                    const std::optional<scene::ShadowCaster>& caster) const;
     // Whether receivers or SH-lit objects draw on the camera pixels, so they need a frame of their own.
     bool environmentDrawsOnCamera() const;
-    graph::ResourceRef addRealWorld(graph::GraphBuilder& graph, graph::ResourceRef camera, graph::ResourceRef target,
+    graph::ImageRef addRealWorld(graph::GraphBuilder& graph, graph::ImageRef camera, graph::ImageRef target,
                                     bool intoOutput);
-    graph::ResourceRef addEnvironment(graph::GraphBuilder& graph, graph::ResourceRef frame);
-    graph::ResourceRef addVirtualLights(graph::GraphBuilder& graph, const SceneFrameState& state, graph::ResourceRef camera,
-                                        graph::ResourceRef output);
+    graph::ImageRef addEnvironment(graph::GraphBuilder& graph, graph::ImageRef frame);
+    graph::ImageRef addVirtualLights(graph::GraphBuilder& graph, const SceneFrameState& state, graph::ImageRef camera,
+                                        graph::ImageRef output);
     passes::LitMesh litMesh(graph::GraphBuilder& graph, const std::string& name, const GpuMesh& mesh, const glm::vec3& color);
     passes::LiveTransform transformOf(const glm::mat4& worldFromModel) const;
-    graph::ResourceRef importStatic(graph::GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
+    graph::BufferRef importStatic(graph::GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
                                     VkBufferUsageFlags usage);
 
     vk::Context& context_;

@@ -5,82 +5,82 @@
 namespace phantom::graph {
 namespace {
 
-ResourceRef addResource(GraphDecl& graph, ResourceDecl decl) {
+uint32_t addResource(GraphDecl& graph, ResourceDecl decl) {
     graph.resources.push_back(std::move(decl));
-    return {static_cast<uint32_t>(graph.resources.size() - 1), 0};
+    return static_cast<uint32_t>(graph.resources.size() - 1);
 }
 
-ResourceRef transientImage(GraphDecl& graph, std::string name, const ImageDesc& desc) {
+ImageRef transientImage(GraphDecl& graph, std::string name, const ImageDesc& desc) {
     ResourceDecl decl;
     decl.name = std::move(name);
     decl.kind = ResourceKind::Image;
     decl.image = desc;
-    return addResource(graph, std::move(decl));
+    return {addResource(graph, std::move(decl))};
 }
 
-ResourceRef transientBuffer(GraphDecl& graph, std::string name, VkDeviceSize size) {
+BufferRef transientBuffer(GraphDecl& graph, std::string name, VkDeviceSize size) {
     ResourceDecl decl;
     decl.name = std::move(name);
     decl.kind = ResourceKind::Buffer;
     decl.buffer.size = size;
-    return addResource(graph, std::move(decl));
+    return {addResource(graph, std::move(decl))};
 }
 
 }  // namespace
 
-ResourceRef PassBuilder::createImage(std::string name, const ImageDesc& desc) {
+ImageRef PassBuilder::createImage(std::string name, const ImageDesc& desc) {
     return transientImage(graph_, std::move(name), desc);
 }
 
-ResourceRef PassBuilder::createBuffer(std::string name, VkDeviceSize size) {
+BufferRef PassBuilder::createBuffer(std::string name, VkDeviceSize size) {
     return transientBuffer(graph_, std::move(name), size);
 }
 
-ResourceRef GraphBuilder::createImage(std::string name, const ImageDesc& desc) {
+ImageRef GraphBuilder::createImage(std::string name, const ImageDesc& desc) {
     return transientImage(graph_, std::move(name), desc);
 }
 
-ResourceRef GraphBuilder::createBuffer(std::string name, VkDeviceSize size) {
+BufferRef GraphBuilder::createBuffer(std::string name, VkDeviceSize size) {
     return transientBuffer(graph_, std::move(name), size);
 }
 
-void PassBuilder::read(ResourceRef ref, Access access) {
+void PassBuilder::addRead(uint32_t resource, uint32_t version, Access access) {
     if (accessInfo(access).writes) {
         throw std::invalid_argument("pass '" + pass().name + "' reads '" +
-                                    graph_.resources.at(ref.id).name + "' with the writing access " +
+                                    graph_.resources.at(resource).name + "' with the writing access " +
                                     std::string(accessName(access)) + ": use write()");
     }
-    pass().uses.push_back({ref.id, ref.version, access, LoadOp::Load, {}});
+    pass().uses.push_back({resource, version, access, LoadOp::Load, {}});
 }
 
-ResourceRef PassBuilder::write(ResourceRef ref, Access access, LoadOp load, ClearValue clear) {
+uint32_t PassBuilder::addWrite(uint32_t resource, uint32_t version, Access access, LoadOp load, ClearValue clear) {
     if (!accessInfo(access).writes) {
         throw std::invalid_argument("pass '" + pass().name + "' writes '" +
-                                    graph_.resources.at(ref.id).name + "' with the read-only access " +
+                                    graph_.resources.at(resource).name + "' with the read-only access " +
                                     std::string(accessName(access)) + ": use read()");
     }
-    pass().uses.push_back({ref.id, ref.version, access, load, clear});
-    return {ref.id, ref.version + 1};
+    pass().uses.push_back({resource, version, access, load, clear});
+    return version + 1;
 }
 
-ResourceRef GraphBuilder::importImage(std::string name, const ImageDesc& desc,
+ImageRef GraphBuilder::importImage(std::string name, const ImageDesc& desc,
                                       const ImportDesc& import) {
     ResourceDecl decl;
     decl.name = std::move(name);
     decl.kind = ResourceKind::Image;
     decl.image = desc;
     decl.import = import;
-    return addResource(graph_, std::move(decl));
+    return {addResource(graph_, std::move(decl))};
 }
 
-ResourceRef GraphBuilder::importBuffer(std::string name, VkDeviceSize size,
+BufferRef GraphBuilder::importBuffer(std::string name, VkDeviceSize size,
                                        const ImportDesc& import) {
     ResourceDecl decl;
     decl.name = std::move(name);
     decl.kind = ResourceKind::Buffer;
     decl.buffer.size = size;
     decl.import = import;
-    return addResource(graph_, std::move(decl));
+    return {addResource(graph_, std::move(decl))};
 }
 
 }  // namespace phantom::graph

@@ -3,29 +3,32 @@
 #pragma once
 
 #include "engine/graph/desc.h"
+#include "engine/graph/handles.h"
 
 #include <string>
 #include <type_traits>
 
 namespace phantom::graph {
 
-struct ResourceRef {
-    uint32_t id = ~0u;
-    uint32_t version = 0;
-};
-
 class PassBuilder {
 public:
     PassBuilder(GraphDecl& graph, size_t pass) : graph_(graph), pass_(pass) {}
 
-    ResourceRef createImage(std::string name, const ImageDesc& desc);
-    ResourceRef createBuffer(std::string name, VkDeviceSize size);
-    void read(ResourceRef ref, Access access);
-    [[nodiscard]] ResourceRef write(ResourceRef ref, Access access, LoadOp load = LoadOp::Load,
-                                    ClearValue clear = {});
+    ImageRef createImage(std::string name, const ImageDesc& desc);
+    BufferRef createBuffer(std::string name, VkDeviceSize size);
+    void read(ImageRef ref, Access access) { addRead(ref.id, ref.version, access); }
+    void read(BufferRef ref, Access access) { addRead(ref.id, ref.version, access); }
+    [[nodiscard]] ImageRef write(ImageRef ref, Access access, LoadOp load = LoadOp::Load, ClearValue clear = {}) {
+        return {ref.id, addWrite(ref.id, ref.version, access, load, clear)};
+    }
+    [[nodiscard]] BufferRef write(BufferRef ref, Access access, LoadOp load = LoadOp::Load, ClearValue clear = {}) {
+        return {ref.id, addWrite(ref.id, ref.version, access, load, clear)};
+    }
     void sideEffect() { graph_.passes[pass_].sideEffect = true; }
 
 private:
+    void addRead(uint32_t resource, uint32_t version, Access access);
+    uint32_t addWrite(uint32_t resource, uint32_t version, Access access, LoadOp load, ClearValue clear);  // the new version
     PassDecl& pass() { return graph_.passes[pass_]; }
     GraphDecl& graph_;
     size_t pass_;  // an index: creating resources must not invalidate it
@@ -35,11 +38,12 @@ class GraphBuilder {
 public:
     explicit GraphBuilder(uint32_t viewCount = 1) { graph_.viewCount = viewCount; }
 
-    ResourceRef createImage(std::string name, const ImageDesc& desc);
-    ResourceRef createBuffer(std::string name, VkDeviceSize size);
-    ResourceRef importImage(std::string name, const ImageDesc& desc, const ImportDesc& import);
-    ResourceRef importBuffer(std::string name, VkDeviceSize size, const ImportDesc& import);
-    void markOutput(ResourceRef ref) { graph_.resources.at(ref.id).output = true; }
+    ImageRef createImage(std::string name, const ImageDesc& desc);
+    BufferRef createBuffer(std::string name, VkDeviceSize size);
+    ImageRef importImage(std::string name, const ImageDesc& desc, const ImportDesc& import);
+    BufferRef importBuffer(std::string name, VkDeviceSize size, const ImportDesc& import);
+    void markOutput(ImageRef ref) { graph_.resources.at(ref.id).output = true; }
+    void markOutput(BufferRef ref) { graph_.resources.at(ref.id).output = true; }
 
     // `setup` declares the pass's resources and uses through the PassBuilder and returns its record
     // function (or nothing, for a pass that records no commands of its own).

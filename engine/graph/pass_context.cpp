@@ -30,11 +30,13 @@ const PassContext::Bound& PassContext::declared(uint32_t resource, ResourceKind 
     return (*bound_)[resource];
 }
 
-VkImage PassContext::image(uint32_t resource) const { return declared(resource, ResourceKind::Image).image; }
-VkImageView PassContext::view(uint32_t resource) const { return declared(resource, ResourceKind::Image).view; }
-VkBuffer PassContext::buffer(uint32_t resource) const { return declared(resource, ResourceKind::Buffer).buffer; }
-const vk::ImageInfo& PassContext::imageInfo(uint32_t resource) const {
-    return declared(resource, ResourceKind::Image).info;
+VkImage PassContext::image(ImageRef resource) const { return declared(resource.id, ResourceKind::Image).image; }
+VkImageView PassContext::view(ImageRef resource) const { return declared(resource.id, ResourceKind::Image).view; }
+VkBuffer PassContext::buffer(BufferRef resource) const {
+    return declared(resource.id, ResourceKind::Buffer).buffer;
+}
+const vk::ImageInfo& PassContext::imageInfo(ImageRef resource) const {
+    return declared(resource.id, ResourceKind::Image).info;
 }
 
 }  // namespace phantom::graph

@@ -2,10 +2,13 @@
 //
 // A pass gets only the resources it declared (read, wrote or created in its setup): the compiler
 // placed barriers for exactly those, so handing out any other would let the pass touch memory with
-// no synchronization. Asking for an undeclared one throws, naming the pass and the resource.
+// no synchronization. Asking for an undeclared one throws, naming the pass and the resource. An
+// image is asked for by an ImageRef and a buffer by a BufferRef, so the kind is checked at compile
+// time; a handle made up from a raw index of the wrong kind is still refused at run time.
 #pragma once
 
 #include "engine/graph/desc.h"
+#include "engine/graph/handles.h"
 #include "engine/vk/resources.h"
 
 #include <stdexcept>
@@ -43,10 +46,10 @@ public:
     uint32_t viewCount = 1;
     VkExtent2D renderArea{};  // graphics passes: the attachments' extent
 
-    VkImage image(uint32_t resource) const;
-    VkImageView view(uint32_t resource) const;
-    VkBuffer buffer(uint32_t resource) const;
-    const vk::ImageInfo& imageInfo(uint32_t resource) const;
+    VkImage image(ImageRef resource) const;
+    VkImageView view(ImageRef resource) const;
+    VkBuffer buffer(BufferRef resource) const;
+    const vk::ImageInfo& imageInfo(ImageRef resource) const;
 
 private:
     const Bound& declared(uint32_t resource, ResourceKind kind) const;

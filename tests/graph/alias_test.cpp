@@ -20,8 +20,8 @@ GraphDecl randomGraph(std::mt19937& random, uint32_t passes) {
     GraphBuilder graph;
     ImportDesc import;
     import.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-    ResourceRef output = graph.importImage("out", {VK_FORMAT_R8G8B8A8_UNORM, 64, 64, 1, false}, import);
-    std::vector<ResourceRef> drawn;
+    ImageRef output = graph.importImage("out", {VK_FORMAT_R8G8B8A8_UNORM, 64, 64, 1, false}, import);
+    std::vector<ImageRef> drawn;
     for (uint32_t i = 0; i < passes; ++i) {
         graph.addPass("pass" + std::to_string(i), QueueClass::Graphics, false, [&](PassBuilder& pass) {
             std::vector<size_t> sampled;

@@ -150,7 +150,7 @@ TEST(BuilderErrors, ReadWithAWritingAccessIsRefused) {
     GraphBuilder graph;
     ImportDesc import;
     import.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-    ResourceRef out = graph.importImage("out", {VK_FORMAT_R8G8B8A8_UNORM, 8, 8, 1, false}, import);
+    ImageRef out = graph.importImage("out", {VK_FORMAT_R8G8B8A8_UNORM, 8, 8, 1, false}, import);
     EXPECT_THROW(graph.addPass("p", QueueClass::Graphics, false,
                                [&](PassBuilder& pass) { pass.read(out, Access::ColorAttachment); }),
                  std::invalid_argument);

@@ -17,7 +17,7 @@ constexpr VkImageUsageFlags kOutputUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
 
 ImageDesc rgba8(uint32_t size) { return {VK_FORMAT_R8G8B8A8_UNORM, size, size, 1, false}; }
 
-ResourceRef importOutput(GraphBuilder& graph) {
+ImageRef importOutput(GraphBuilder& graph) {
     ImportDesc import;
     import.imageUsage = kOutputUsage;
     return graph.importImage("out", rgba8(64), import);
@@ -31,8 +31,8 @@ std::string compileToText(const GraphBuilder& graph, const DeviceDesc& device) {
 
 TEST(CompileSchedule, CullsAPassNobodyNeeds) {
     GraphBuilder graph;
-    ResourceRef out = importOutput(graph);
-    ResourceRef x;
+    ImageRef out = importOutput(graph);
+    ImageRef x;
     graph.addPass("shade", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         x = pass.write(pass.createImage("x", rgba8(64)), Access::ColorAttachment, LoadOp::Clear, black());
     });
@@ -68,8 +68,8 @@ TEST(CompileSchedule, CullsAPassNobodyNeeds) {
 
 TEST(CompileSchedule, ReadAfterWriteAndWriteAfterRead) {
     GraphBuilder graph;
-    ResourceRef out = importOutput(graph);
-    ResourceRef t;
+    ImageRef out = importOutput(graph);
+    ImageRef t;
     graph.addPass("draw_t", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         t = pass.write(pass.createImage("t", rgba8(32)), Access::ColorAttachment, LoadOp::Clear, black());
     });
@@ -117,8 +117,9 @@ TEST(CompileSchedule, ReadAfterWriteAndWriteAfterRead) {
 
 GraphBuilder asyncSimulationGraph() {
     GraphBuilder graph;
-    ResourceRef out = importOutput(graph);
-    ResourceRef field, vertices;
+    ImageRef out = importOutput(graph);
+    ImageRef field;
+    BufferRef vertices;
     graph.addPass("simulate", QueueClass::Compute, true, [&](PassBuilder& pass) {
         field = pass.write(pass.createImage("field", {VK_FORMAT_R16G16B16A16_SFLOAT, 32, 32, 1, false}),
                            Access::StorageWriteCompute);
@@ -181,8 +182,8 @@ TEST(CompileSchedule, AsyncComputeOnOneQueueKeepsTheSameShape) {
 
 TEST(CompileSchedule, DepthReadOnlyWithStencilWrite) {
     GraphBuilder graph;
-    ResourceRef out = importOutput(graph);
-    ResourceRef depth;
+    ImageRef out = importOutput(graph);
+    ImageRef depth;
     ClearValue clear{};
     clear.depthStencil = {1.0f, 0};
     graph.addPass("phantom_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
@@ -230,9 +231,9 @@ TEST(CompileSchedule, TwoTransientsWithDisjointLifetimesShareMemory) {
     ImportDesc readback;
     readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     readback.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-    ResourceRef outA = graph.importBuffer("out_a", 1024, readback);
-    ResourceRef outB = graph.importBuffer("out_b", 1024, readback);
-    ResourceRef a, b;
+    BufferRef outA = graph.importBuffer("out_a", 1024, readback);
+    BufferRef outB = graph.importBuffer("out_b", 1024, readback);
+    ImageRef a, b;
     graph.addPass("fill_a", QueueClass::Compute, false, [&](PassBuilder& pass) {
         a = pass.write(pass.createImage("a", rgba8(16)), Access::StorageWriteCompute);
     });
@@ -280,7 +281,7 @@ TEST(CompileSchedule, PerViewImagesCarryTheViewCount) {
     GraphBuilder graph(2);
     ImportDesc import;
     import.imageUsage = kOutputUsage;
-    ResourceRef eyes = graph.importImage("eyes", {VK_FORMAT_R8G8B8A8_UNORM, 64, 64, 1, true}, import);
+    ImageRef eyes = graph.importImage("eyes", {VK_FORMAT_R8G8B8A8_UNORM, 64, 64, 1, true}, import);
     graph.addPass("stereo", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         eyes = pass.write(eyes, Access::ColorAttachment, LoadOp::Clear, black());
     });
@@ -308,10 +309,10 @@ TEST(CompileSchedule, AReusedRangeDependsOnlyOnItsLatestOccupant) {
     GraphBuilder graph;
     ImportDesc readback;
     readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    std::vector<ResourceRef> scratch;
+    std::vector<ImageRef> scratch;
     for (int i = 0; i < 3; ++i) {
-        ResourceRef out = graph.importBuffer("out" + std::to_string(i), 1024, readback);
-        ResourceRef s = graph.createImage("s" + std::to_string(i), rgba8(16));
+        BufferRef out = graph.importBuffer("out" + std::to_string(i), 1024, readback);
+        ImageRef s = graph.createImage("s" + std::to_string(i), rgba8(16));
         graph.addPass("fill" + std::to_string(i), QueueClass::Compute, false,
                       [&](PassBuilder& pass) { s = pass.write(s, Access::StorageWriteCompute); });
         graph.addPass("copy" + std::to_string(i), QueueClass::Transfer, false, [&](PassBuilder& pass) {
@@ -335,7 +336,7 @@ namespace {
 
 TEST(CompileSchedule, APassWithASideEffectIsNeverCulled) {
     GraphBuilder graph;
-    ResourceRef out = importOutput(graph);
+    ImageRef out = importOutput(graph);
     graph.addPass("draw", QueueClass::Graphics, false,
                   [&](PassBuilder& pass) { out = pass.write(out, Access::ColorAttachment, LoadOp::Clear, black()); });
     graph.addPass("count_pixels", QueueClass::Compute, false, [&](PassBuilder& pass) {

@@ -22,8 +22,8 @@ struct TwoPassGraph {
 
     TwoPassGraph() {
         GraphBuilder graph;
-        ResourceRef lights = graph.createBuffer("lights", 256);
-        ResourceRef shadow = graph.createImage("shadow_mask", {VK_FORMAT_R8_UNORM, 8, 8, 1, false});
+        BufferRef lights = graph.createBuffer("lights", 256);
+        ImageRef shadow = graph.createImage("shadow_mask", {VK_FORMAT_R8_UNORM, 8, 8, 1, false});
         graph.addPass("fill_lights", QueueClass::Compute, false, [&](PassBuilder& pass) {
             lights = pass.write(lights, Access::StorageWriteCompute);
         });
@@ -51,31 +51,41 @@ std::string messageOf(const std::function<void()>& call) {
 TEST(PassContext, HandsOutWhatThePassDeclared) {
     TwoPassGraph graph;
     PassContext fill(graph.decl.passes[0], graph.decl.resources, graph.bound);
-    EXPECT_EQ(fill.buffer(0), fakeHandle<VkBuffer>(0x100));
+    EXPECT_EQ(fill.buffer(BufferRef{0}), fakeHandle<VkBuffer>(0x100));
     PassContext draw(graph.decl.passes[1], graph.decl.resources, graph.bound);
-    EXPECT_EQ(draw.image(1), fakeHandle<VkImage>(0x200));
-    EXPECT_EQ(draw.view(1), fakeHandle<VkImageView>(0x300));
-    EXPECT_EQ(draw.imageInfo(1).width, 8u);
+    EXPECT_EQ(draw.image(ImageRef{1}), fakeHandle<VkImage>(0x200));
+    EXPECT_EQ(draw.view(ImageRef{1}), fakeHandle<VkImageView>(0x300));
+    EXPECT_EQ(draw.imageInfo(ImageRef{1}).width, 8u);
 }
 
 TEST(PassContext, RefusesAResourceThePassDidNotDeclareNamingBoth) {
     TwoPassGraph graph;
     PassContext fill(graph.decl.passes[0], graph.decl.resources, graph.bound);
-    const std::string image = messageOf([&] { fill.view(1); });
+    const std::string image = messageOf([&] { fill.view(ImageRef{1}); });
     EXPECT_NE(image.find("pass 'fill_lights'"), std::string::npos) << image;
     EXPECT_NE(image.find("'shadow_mask'"), std::string::npos) << image;
     EXPECT_NE(image.find("did not declare"), std::string::npos) << image;
 
     PassContext draw(graph.decl.passes[1], graph.decl.resources, graph.bound);
-    const std::string buffer = messageOf([&] { draw.buffer(0); });
+    const std::string buffer = messageOf([&] { draw.buffer(BufferRef{0}); });
     EXPECT_NE(buffer.find("pass 'draw_mask'"), std::string::npos) << buffer;
     EXPECT_NE(buffer.find("'lights'"), std::string::npos) << buffer;
+}
+
+// The kinds are also checked by the compiler (tests/graph/handle_kind/use_handle.cpp); this is the run-time check
+// behind it, for a handle made up from a raw index.
+TEST(PassContext, RefusesAHandleOfTheWrongKindNamingTheResource) {
+    TwoPassGraph graph;
+    PassContext fill(graph.decl.passes[0], graph.decl.resources, graph.bound);
+    const std::string message = messageOf([&] { fill.view(ImageRef{0}); });
+    EXPECT_NE(message.find("pass 'fill_lights'"), std::string::npos) << message;
+    EXPECT_NE(message.find("buffer 'lights' as an image"), std::string::npos) << message;
 }
 
 TEST(PassContext, RefusesAResourceTheGraphDoesNotHave) {
     TwoPassGraph graph;
     PassContext fill(graph.decl.passes[0], graph.decl.resources, graph.bound);
-    const std::string message = messageOf([&] { fill.buffer(7); });
+    const std::string message = messageOf([&] { fill.buffer(BufferRef{7}); });
     EXPECT_NE(message.find("pass 'fill_lights'"), std::string::npos) << message;
     EXPECT_NE(message.find("#7"), std::string::npos) << message;
 }

@@ -21,7 +21,7 @@ struct Variant {
 
 GraphDecl build(const Variant& v, float recordedValue) {
     GraphBuilder graph;
-    ResourceRef x;
+    ImageRef x;
     graph.addPass("shade", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         ClearValue clear{};
         clear.color[0] = v.clearRed;
@@ -29,7 +29,7 @@ GraphDecl build(const Variant& v, float recordedValue) {
                        clear);
         return [recordedValue](PassContext&) { (void)recordedValue; };
     });
-    ResourceRef out;
+    ImageRef out;
     graph.addPass(v.passName, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(x, v.read);
         out = pass.write(pass.createImage("out", {VK_FORMAT_R8G8B8A8_UNORM, 64, 64, 1, false}), Access::ColorAttachment,
