@@ -1,7 +1,7 @@
 // Environment-lighting speed (Google Benchmark): the shadowed bake against a raw Embree
 // rtcOccluded1 loop over the same rays (the single-ray limit) and against the same rays traced as
 // packets, measured back to back in each iteration so that the ratios hold on a shared machine; for
-// the bunny of tests/data and any mesh given as `--bake-mesh PATH`, 1 and 2 threads, 1024 samples (the
+// the bunny of tests/data and any mesh given as `--bake-mesh PATH`, 1, 2, 4, ... threads up to all hardware threads, 1024 samples (the
 // bunny also 256 and 4096); projection of a 1024x512 probe on the CPU (double) and on the local
 // Vulkan device (lavapipe here).
 #include "engine/bake/parallel_for.h"
@@ -22,6 +22,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -46,9 +47,10 @@ double seconds(double& cpu, Work&& work) {
     return wall;
 }
 
-// Rays per second over the bake's own shadow rays: the bake itself (visibility as packets of the
-// widest native width, then the SH sum), those rays one by one through rtcOccluded1 and nothing
-// else, and the same rays as packets of each native width and nothing else.
+// Rays per second over the bake's own shadow rays: the bake itself (directions, visibility as one
+// Embree stream per vertex, the SH sum, and the scene build), those rays one by one through
+// rtcOccluded1 and nothing else, the same rays as the bake's stream and nothing else, and as
+// packets of each native width and nothing else.
 void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t samples, unsigned threads) {
     bake::BakeOptions options;
     options.samples = samples;
@@ -64,7 +66,8 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
     const std::vector<unsigned> widths(scene.packetWidths().begin() + 1, scene.packetWidths().end());
     std::vector<uint64_t> blockedSingle(rays.size());
     std::vector<std::vector<uint64_t>> blockedPacket(widths.size(), std::vector<uint64_t>(rays.size()));
-    double bakeTime = 0, singleTime = 0, bakeCpu = 0, singleCpu = 0;
+    std::vector<uint64_t> blockedStream(rays.size());
+    double bakeTime = 0, singleTime = 0, streamTime = 0, bakeCpu = 0, singleCpu = 0, streamCpu = 0;
     std::vector<double> packetTime(widths.size(), 0.0), packetCpu(widths.size(), 0.0);
     uint64_t bakeRays = 0;
     for (auto _ : state) {
@@ -80,7 +83,18 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
                 blockedSingle[v] = blocked;
             });
         });
-        double iterationSeconds = bakeSeconds + singleSeconds;
+        const double streamSeconds = seconds(streamCpu, [&] {
+            bake::parallelFor(rays.size(), threads, [&](size_t v) {
+                thread_local std::vector<uint8_t> blocked;
+                blocked.resize(rays[v].directions.size());
+                scene.occludedStream(rays[v].origin, rays[v].directions, 0.0f, far, blocked);
+                uint64_t sum = 0;
+                for (uint8_t b : blocked) sum += b;
+                blockedStream[v] = sum;
+            });
+        });
+        streamTime += streamSeconds;
+        double iterationSeconds = bakeSeconds + singleSeconds + streamSeconds;
         for (size_t w = 0; w < widths.size(); ++w) {
             const double packetSeconds = seconds(packetCpu[w], [&] {
                 bake::parallelFor(rays.size(), threads, [&](size_t v) {
@@ -98,6 +112,7 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
         singleTime += singleSeconds;
         state.SetIterationTime(iterationSeconds);
     }
+    if (blockedStream != blockedSingle) state.SkipWithError("the stream and single rays disagree on the blocked rays");
     for (const std::vector<uint64_t>& blocked : blockedPacket) {
         if (blocked != blockedSingle) state.SkipWithError("packets and single rays disagree on the blocked rays");
     }
@@ -108,6 +123,10 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
     state.counters["bake_vs_raw1"] = static_cast<double>(bakeRays) / bakeTime / raw;
     state.counters["raw1_Mrays_cpu_s"] = traced / singleCpu * 1e-6;
     state.counters["bake_Mrays_cpu_s"] = static_cast<double>(bakeRays) / bakeCpu * 1e-6;
+    state.counters["stream_Mrays_s"] = traced / streamTime * 1e-6;
+    state.counters["stream_vs_raw1"] = traced / streamTime / raw;
+    state.counters["stream_Mrays_cpu_s"] = traced / streamCpu * 1e-6;
+    state.counters["threads"] = threads;
     for (size_t w = 0; w < widths.size(); ++w) {
         const std::string packet = "packet" + std::to_string(widths[w]);
         state.counters[packet + "_Mrays_s"] = traced / packetTime[w] * 1e-6;
@@ -116,11 +135,21 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
     }
 }
 
+// 1, 2, 4, ... and every hardware thread: how the bake and its peers scale from one core to all.
+std::vector<unsigned> threadCounts() {
+    const unsigned all = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<unsigned> counts;
+    for (unsigned n = 1; n < all; n *= 2) counts.push_back(n);
+    counts.push_back(all);
+    if (counts.size() == 1) counts.push_back(2);  // 2 threads even on one core, as the issue asks
+    return counts;
+}
+
 void registerBakeBenchmarks(const std::string& path, const std::vector<uint32_t>& sampleCounts) {
     auto mesh = std::make_shared<scene::Mesh>(scene::loadMesh(path));
     const std::string name = std::filesystem::path(path).stem().string();
     for (uint32_t samples : sampleCounts) {
-        for (unsigned threads : {1u, 2u}) {
+        for (unsigned threads : threadCounts()) {
             const std::string label = "BM_BakeAgainstRaw/" + name + "/samples:" + std::to_string(samples) +
                                       "/threads:" + std::to_string(threads);
             benchmark::RegisterBenchmark(label.c_str(), [mesh, samples, threads](benchmark::State& state) {

@@ -65,10 +65,16 @@ if(NOT PHANTOM_CORE_ONLY)
   target_link_libraries(phantom_scene PUBLIC glm::glm PRIVATE assimp::assimp)
 
   add_library(phantom_bake STATIC
+    bake/hemisphere_samples.cpp
     bake/ray_scene.cpp
+    bake/sh_block_sum.cpp
     bake/transfer_bake.cpp
     bake/transfer_file.cpp)
   target_link_libraries(phantom_bake PUBLIC phantom_scene phantom_sh embree Threads::Threads PRIVATE phantom_io)
+  # The bake's hot loops (engine/bake/simd_clones.h): vectorised, and the same bits in every
+  # instruction-set version (no contraction into FMA; sqrt need not set errno).
+  set_source_files_properties(bake/hemisphere_samples.cpp bake/sh_block_sum.cpp PROPERTIES
+    COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno")
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)

@@ -119,6 +119,33 @@ void RayScene::occludedFrom(const glm::vec3& origin, std::span<const glm::vec3> 
     }
 }
 
+void RayScene::occludedStream(const glm::vec3& origin, std::span<const glm::vec3> directions, float near, float far,
+                              std::span<uint8_t> blocked) const {
+    if (blocked.size() < directions.size()) throw std::invalid_argument("occludedStream: fewer results than rays");
+    thread_local std::vector<RTCRay> rays;
+    rays.resize(directions.size());
+    for (size_t i = 0; i < directions.size(); ++i) {
+        RTCRay& ray = rays[i];
+        ray.org_x = origin.x;
+        ray.org_y = origin.y;
+        ray.org_z = origin.z;
+        ray.tnear = near;
+        ray.dir_x = directions[i].x;
+        ray.dir_y = directions[i].y;
+        ray.dir_z = directions[i].z;
+        ray.time = 0.0f;
+        ray.tfar = far;
+        ray.mask = 0xffffffffu;
+        ray.id = 0;
+        ray.flags = 0;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    rtcOccluded1M(scene_, &context, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
+    for (size_t i = 0; i < directions.size(); ++i) blocked[i] = rays[i].tfar < 0.0f ? 1 : 0;
+}
+
 std::optional<Hit> RayScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float near) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);

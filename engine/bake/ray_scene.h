@@ -35,6 +35,12 @@ public:
     // the directions to keep each packet coherent. The same rays as occluded(), in fewer traversals.
     void occludedFrom(const glm::vec3& origin, std::span<const glm::vec3> directions, float near, float far,
                       std::span<uint8_t> blocked, unsigned width = 0) const;
+    // The same, handed to Embree as one stream (rtcOccluded1M, incoherent), which sorts the rays
+    // by octant and traces each octant's rays in batches, one traversal per batch that keeps a mask
+    // of the rays still live: the bake's way, faster than packets of 16 for shadow rays that share
+    // an origin (docs/benchmarks.md). The same rays are blocked as by occluded().
+    void occludedStream(const glm::vec3& origin, std::span<const glm::vec3> directions, float near, float far,
+                        std::span<uint8_t> blocked) const;
     // The packet widths (1, 4, 8, 16) that Embree traces natively on this CPU, narrowest first.
     const std::vector<unsigned>& packetWidths() const { return packetWidths_; }
     std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float near) const;

@@ -1,6 +1,8 @@
 #include "engine/bake/transfer_bake.h"
 
+#include "engine/bake/hemisphere_samples.h"
 #include "engine/bake/parallel_for.h"
+#include "engine/bake/sh_block_sum.h"
 #include "engine/sh/basis.h"
 
 #include <algorithm>
@@ -15,84 +17,6 @@ namespace phantom::bake {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// SplitMix64: small, fast, and good enough to jitter strata.
-struct Generator {
-    uint64_t state;
-    uint64_t next() {
-        uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
-
-uint64_t vertexSeed(uint64_t seed, size_t vertex, uint32_t pass) {
-    Generator g{seed * 0x2545f4914f6cdd1dull + vertex * 0x9e3779b97f4a7c15ull + pass};
-    g.next();
-    return g.next();
-}
-
-// Samples are traced in tiles of kTile x kTile cells of the (cos theta, phi) sample grid: rays of
-// one tile lie in a narrow cone (about 45 degrees at 1024 samples), so a packet of them traverses
-// mostly the same nodes.
-constexpr uint32_t kTile = 4;
-
-// Directions on the hemisphere around `normal`, uniform in solid angle, each standing for 2 pi / N,
-// with the tile of the grid each falls in.
-struct HemisphereSamples {
-    std::vector<glm::dvec3> directions;
-    std::vector<uint32_t> tiles;
-    uint32_t tileCount = 0;
-};
-
-HemisphereSamples hemisphereDirections(const glm::dvec3& normal, const BakeOptions& options, Generator& g) {
-    const glm::dvec3 helper = std::abs(normal.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-    glm::dvec3 t = glm::dvec3(helper.y * normal.z - helper.z * normal.y, helper.z * normal.x - helper.x * normal.z,
-                              helper.x * normal.y - helper.y * normal.x);
-    t /= std::sqrt(t.x * t.x + t.y * t.y + t.z * t.z);
-    const glm::dvec3 b{normal.y * t.z - normal.z * t.y, normal.z * t.x - normal.x * t.z, normal.x * t.y - normal.y * t.x};
-    const auto side = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(options.samples))));
-    const uint32_t tilesAcross = (side + kTile - 1) / kTile;
-    HemisphereSamples samples;
-    samples.tileCount = tilesAcross * tilesAcross;
-    const size_t count = options.sampler == Sampler::Stratified ? size_t{side} * side : options.samples;
-    samples.directions.reserve(count);
-    samples.tiles.reserve(count);
-    auto add = [&](double u1, double u2, uint32_t cellZ, uint32_t cellPhi) {
-        const double z = u1, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * kPi * u2;
-        samples.directions.push_back(t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + normal * z);
-        samples.tiles.push_back(cellZ / kTile * tilesAcross + cellPhi / kTile);
-    };
-    // The phi variate is drawn before the z one: the order earlier bakes (GCC, which evaluates call
-    // arguments right to left) used, so files stay the same and no longer depend on the compiler.
-    if (options.sampler == Sampler::Stratified) {
-        for (uint32_t i = 0; i < side; ++i) {
-            for (uint32_t j = 0; j < side; ++j) {
-                const double u2 = (j + g.uniform()) / side;
-                add((i + g.uniform()) / side, u2, i, j);
-            }
-        }
-    } else {
-        auto cell = [&](double u) { return std::min(side - 1, static_cast<uint32_t>(u * side)); };
-        for (uint32_t i = 0; i < options.samples; ++i) {
-            const double u2 = g.uniform(), u1 = g.uniform();
-            add(u1, u2, cell(u1), cell(u2));
-        }
-    }
-    return samples;
-}
-
-// The sample indices grouped by tile (a stable counting sort): the order in which rays are traced.
-std::vector<uint32_t> traceOrder(const HemisphereSamples& samples) {
-    std::vector<uint32_t> start(samples.tileCount + 1, 0);
-    for (uint32_t tile : samples.tiles) ++start[tile + 1];
-    for (uint32_t k = 0; k < samples.tileCount; ++k) start[k + 1] += start[k];
-    std::vector<uint32_t> order(samples.tiles.size());
-    for (uint32_t i = 0; i < samples.tiles.size(); ++i) order[start[samples.tiles[i]]++] = i;
-    return order;
-}
 
 }  // namespace
 
@@ -138,38 +62,39 @@ VertexFrame frameOf(const scene::Mesh& mesh, size_t v, float sceneScale) {
     return {normal, p + glm::vec3(normal) * rayOffset(p, sceneScale), defined};
 }
 
-// Which of a vertex's directions are blocked, traced as coherent packets; indexed like `directions`.
-std::vector<uint8_t> blockedDirections(const VertexFrame& frame, const HemisphereSamples& samples, const RayScene& scene) {
-    const std::vector<uint32_t> order = traceOrder(samples);
-    std::vector<glm::vec3> traced(order.size());
-    for (size_t k = 0; k < order.size(); ++k) traced[k] = glm::vec3(samples.directions[order[k]]);
-    std::vector<uint8_t> tracedBlocked(order.size()), blocked(order.size());
-    scene.occludedFrom(frame.origin, traced, 0.0f, std::numeric_limits<float>::infinity(), tracedBlocked);
-    for (size_t k = 0; k < order.size(); ++k) blocked[order[k]] = tracedBlocked[k];
-    return blocked;
-}
+// A thread's buffers, reused from vertex to vertex.
+struct DirectScratch {
+    HemisphereSamples samples;
+    std::vector<uint8_t> blocked;
+    std::vector<float> weight;
+};
 
-// T^0: the clamped cosine, times visibility unless unshadowed. Visibility is traced first, the sum
-// then runs in sample order, so the result does not depend on how the rays were grouped.
-void directTransfer(const scene::Mesh& mesh, size_t v, const RayScene& scene, const BakeOptions& options, double* out,
-                    uint64_t& rays) {
+// T^0: the clamped cosine, times visibility unless unshadowed. The rays are traced in tile order as
+// one stream; the sum then runs in that order, in float blocks added in double (sh_block_sum.h).
+void directTransfer(const scene::Mesh& mesh, size_t v, const RayScene& scene, const BakeOptions& options,
+                    const ShBlockSum& basisSum, double* out, uint64_t& rays) {
     const VertexFrame frame = frameOf(mesh, v, scene.sceneScale());
     if (!frame.defined) return;
+    thread_local DirectScratch scratch;
+    HemisphereSamples& samples = scratch.samples;
     Generator g{vertexSeed(options.seed, v, 0)};
-    const HemisphereSamples samples = hemisphereDirections(frame.normal, options, g);
-    const std::vector<glm::dvec3>& directions = samples.directions;
-    const bool shadowed = options.transfer != TransferKind::Unshadowed;
-    const std::vector<uint8_t> blocked = shadowed ? blockedDirections(frame, samples, scene) : std::vector<uint8_t>();
-    if (shadowed) rays += directions.size();
-    const double weight = 2 * kPi / static_cast<double>(directions.size());
-    const size_t coefficients = sh::coefficientCount(options.order);
-    std::array<double, sh::coefficientCount(sh::kMaxBands)> y{};
-    for (size_t i = 0; i < directions.size(); ++i) {
-        if (shadowed && blocked[i]) continue;
-        const glm::dvec3& s = directions[i];
-        const double cosine = frame.normal.x * s.x + frame.normal.y * s.y + frame.normal.z * s.z;
-        sh::evaluateBasis(options.order, s, y);
-        for (size_t c = 0; c < coefficients; ++c) out[c] += cosine * weight * y[c];
+    samples.setPadding(kShBlock);
+    samples.generate(frame.normal, options, g);
+    const size_t count = samples.size(), padded = samples.paddedSize();
+    const auto perSample = static_cast<float>(2 * kPi / static_cast<double>(count));
+    scratch.weight.resize(padded);
+    const float* cosine = samples.cosine();
+    for (size_t k = 0; k < padded; ++k) scratch.weight[k] = cosine[k] * perSample;
+    if (options.transfer != TransferKind::Unshadowed) {
+        scratch.blocked.resize(count);
+        scene.occludedStream(frame.origin, samples.directions(), 0.0f, std::numeric_limits<float>::infinity(), scratch.blocked);
+        for (size_t k = 0; k < count; ++k) {
+            if (scratch.blocked[k]) scratch.weight[k] = 0.0f;
+        }
+        rays += count;
+    }
+    for (size_t begin = 0; begin < padded; begin += kShBlock) {
+        basisSum.add(samples.x() + begin, samples.y() + begin, samples.z() + begin, &scratch.weight[begin], out);
     }
 }
 
@@ -180,20 +105,20 @@ void bouncedTransfer(const scene::Mesh& mesh, size_t v, uint32_t bounce, const R
     const VertexFrame frame = frameOf(mesh, v, scene.sceneScale());
     if (!frame.defined) return;
     Generator g{vertexSeed(options.seed, v, bounce)};
-    const std::vector<glm::dvec3> directions = hemisphereDirections(frame.normal, options, g).directions;
-    const double weight = 2 * kPi / static_cast<double>(directions.size());
+    thread_local HemisphereSamples samples;
+    samples.generate(frame.normal, options, g);
+    const double weight = 2 * kPi / static_cast<double>(samples.size());
     const size_t coefficients = sh::coefficientCount(options.order);
-    for (const glm::dvec3& s : directions) {
+    for (size_t k = 0; k < samples.size(); ++k) {
         ++rays;
-        const std::optional<Hit> hit = scene.intersect(frame.origin, glm::vec3(s), 0.0f);
+        const std::optional<Hit> hit = scene.intersect(frame.origin, samples.directions()[k], 0.0f);
         if (!hit || hit->mesh != 0) continue;  // mesh 0 is the receiver: only its transfer is known
         const uint32_t* triangle = &mesh.indices[3 * static_cast<size_t>(hit->triangle)];
         const double w[3] = {1.0 - hit->u - hit->v, hit->u, hit->v};
-        const double cosine = frame.normal.x * s.x + frame.normal.y * s.y + frame.normal.z * s.z;
-        const double scale = options.albedo / kPi * cosine * weight;
+        const double scale = options.albedo / kPi * samples.cosine()[k] * weight;
         for (size_t c = 0; c < coefficients; ++c) {
             double value = 0;
-            for (int k = 0; k < 3; ++k) value += w[k] * previous[triangle[k] * coefficients + c];
+            for (int j = 0; j < 3; ++j) value += w[j] * previous[triangle[j] * coefficients + c];
             out[c] += scale * value;
         }
     }
@@ -206,8 +131,9 @@ VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, c
     VertexRays rays{frame.origin, {}};
     if (!frame.defined) return rays;
     Generator g{vertexSeed(options.seed, v, 0)};
-    const HemisphereSamples samples = hemisphereDirections(frame.normal, options, g);
-    for (uint32_t i : traceOrder(samples)) rays.directions.emplace_back(samples.directions[i]);
+    HemisphereSamples samples;
+    samples.generate(frame.normal, options, g);
+    rays.directions = samples.directions();
     return rays;
 }
 
@@ -239,7 +165,8 @@ std::vector<float> bakeTransfer(const scene::Mesh& receiver, const std::vector<c
         });
         return result;
     };
-    auto direct = [&](size_t v, double* out, uint64_t& rays) { directTransfer(receiver, v, scene, options, out, rays); };
+    const ShBlockSum basisSum(options.order);
+    auto direct = [&](size_t v, double* out, uint64_t& rays) { directTransfer(receiver, v, scene, options, basisSum, out, rays); };
     if (!bouncing) {
         const std::vector<double> result = runPass(first, count, true, direct);
         return std::vector<float>(result.begin(), result.end());
