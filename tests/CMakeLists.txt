@@ -70,7 +70,8 @@ gtest_discover_tests(phantom_bake_cli_tests DISCOVERY_TIMEOUT 60)
 add_executable(phantom_bake_tests
   bake/bake_file_test.cpp
   bake/transfer_test.cpp
-  bake/shard_merge_test.cpp)
+  bake/shard_merge_test.cpp
+  bake/version1_reference_test.cpp)
 target_include_directories(phantom_bake_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_bake_tests PRIVATE phantom_bake phantom_reference GTest::gtest_main)
 target_compile_definitions(phantom_bake_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

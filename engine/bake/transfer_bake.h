@@ -10,7 +10,7 @@
 // bake is bit-identical whatever the thread count or shard split. A vertex's shadow rays are traced
 // as one Embree stream, in tiles of the sample grid (so that rays traced together are coherent), and
 // summed in that order in float blocks with double block sums (bake file version 2; version 1 summed
-// a double basis per direction, the same transfer to within 1e-5, far below the sampling noise).
+// a double basis per direction, the same transfer to within 1e-6, far below the sampling noise).
 #pragma once
 
 #include "engine/bake/ray_scene.h"

@@ -96,9 +96,9 @@ BakeFile readBakeFile(const std::filesystem::path& path) {
     BakeFile file;
     BakeHeader& h = file.header;
     h.version = r.get<uint32_t>();
-    if (h.version != kBakeFileVersion) {
-        throw BakeFileError("bake file '" + name + "' has version " + std::to_string(h.version) + ", this build reads version " +
-                            std::to_string(kBakeFileVersion));
+    if (h.version < kOldestBakeFileVersion || h.version > kBakeFileVersion) {
+        throw BakeFileError("bake file '" + name + "' has version " + std::to_string(h.version) + ", this build reads versions " +
+                            std::to_string(kOldestBakeFileVersion) + " to " + std::to_string(kBakeFileVersion));
     }
     h.kind = r.get<uint32_t>();
     h.transfer = r.get<uint32_t>();
@@ -145,6 +145,14 @@ BakeFile mergeShards(const std::vector<BakeFile>& shards, const std::vector<std:
     merged.header.vertexCount = 0;
     merged.header.shardIndex = 0;
     merged.header.shardCount = 1;
+    for (size_t i : order) {
+        if (shards[i].header.version != merged.header.version) {
+            throw BakeFileError("shard '" + names[i] + "' has bake file version " + std::to_string(shards[i].header.version) +
+                                ", shard '" + names[order[0]] + "' version " + std::to_string(merged.header.version) +
+                                ": the versions sum the transfer differently, so their shards do not join into the bytes of "
+                                "one bake; bake every shard with the same build");
+        }
+    }
     // Settings first: a shard of another mesh would otherwise be reported as a gap.
     for (size_t i : order) {
         BakeHeader h = shards[i].header;

@@ -23,7 +23,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-constexpr uint32_t kBakeFileVersion = 1;
+// Version 2 sums the transfer in float blocks (engine/bake/sh_block_sum.h) where version 1 summed a
+// double basis per direction: the layout is the same and the values agree to 1e-6, far below the
+// sampling noise, so version 1 files are still read; only their bytes differ, so shards of the two
+// versions do not merge.
+constexpr uint32_t kBakeFileVersion = 2;
+constexpr uint32_t kOldestBakeFileVersion = 1;
 
 struct BakeHeader {
     uint32_t version = kBakeFileVersion;
@@ -52,11 +57,11 @@ struct BakeFile {
 
 // Written to a temporary name beside `path` and renamed when whole.
 void writeBakeFile(const std::filesystem::path& path, const BakeFile& file);
-// Throws BakeFileError naming the file: missing, truncated, not a bake file, another version, a
-// checksum mismatch.
+// Throws BakeFileError naming the file: missing, truncated, not a bake file, a version outside
+// kOldestBakeFileVersion..kBakeFileVersion, a checksum mismatch.
 BakeFile readBakeFile(const std::filesystem::path& path);
 // Joins shards of one bake (any order) into the file an unsharded bake writes. Throws
-// BakeFileError when they disagree, overlap or leave a gap.
+// BakeFileError when they disagree (settings, mesh or file version), overlap or leave a gap.
 BakeFile mergeShards(const std::vector<BakeFile>& shards, const std::vector<std::string>& names);
 
 std::string describe(const BakeFile& file);

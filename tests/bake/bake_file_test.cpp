@@ -52,6 +52,19 @@ TEST(BakeFile, RoundTrip) {
     EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
 }
 
+// Version 1 files (double sums) have the same layout and values within 1e-5: still read as they are.
+TEST(BakeFile, VersionOneFilesAreStillRead) {
+    const fs::path path = fs::temp_directory_path() / "phantom-version1.bake";
+    BakeFile file = sampleFile(0, 10, 10);
+    file.header.version = 1;
+    writeBakeFile(path, file);
+    EXPECT_EQ(bytesOf(path)[8], 1);
+    const BakeFile back = readBakeFile(path);
+    EXPECT_EQ(back.header.version, 1u);
+    EXPECT_EQ(back.payload, file.payload);
+    EXPECT_EQ(BakeHeader{}.version, 2u);
+}
+
 TEST(BakeFile, TruncatedCorruptedWrongVersionAndForeignFilesAreRejected) {
     const fs::path good = fs::temp_directory_path() / "phantom-good.bake";
     writeBakeFile(good, sampleFile(0, 10, 10));
@@ -72,7 +85,7 @@ TEST(BakeFile, TruncatedCorruptedWrongVersionAndForeignFilesAreRejected) {
     future[8] = 9;  // the version, right after the magic
     const fs::path versioned = fs::temp_directory_path() / "phantom-version.bake";
     writeBytes(versioned, future);
-    EXPECT_NE(errorOf(versioned).find("has version 9, this build reads version 1"), std::string::npos) << errorOf(versioned);
+    EXPECT_NE(errorOf(versioned).find("has version 9, this build reads versions 1 to 2"), std::string::npos) << errorOf(versioned);
 
     const fs::path foreign = fs::temp_directory_path() / "phantom-foreign.bake";
     writeBytes(foreign, std::vector<char>(200, 'x'));

@@ -44,6 +44,14 @@ TEST(ShardMerge, ADuplicatedShardIsRefusedByName) {
     EXPECT_TRUE(error.find("'s1'") != std::string::npos || error.find("'s1-again'") != std::string::npos) << error;
 }
 
+// Version 1 and 2 bakes differ in the last bits: their shards would not make the bytes of either.
+TEST(ShardMerge, AShardOfAnotherFileVersionIsRefusedByName) {
+    const std::string error =
+        mergeError({shard(0, 4, 12), shard(4, 4, 12, [](BakeHeader& h) { h.version = 1; }), shard(8, 4, 12)}, {"s0", "old", "s2"});
+    EXPECT_NE(error.find("shard 'old' has bake file version 1, shard 's0' version 2"), std::string::npos) << error;
+    EXPECT_NE(error.find("same build"), std::string::npos) << error;
+}
+
 TEST(ShardMerge, AShardOfOtherSettingsIsRefusedByNameAsSuch) {
     const std::vector<std::pair<std::string, std::function<void(BakeHeader&)>>> others{
         {"another-mesh", [](BakeHeader& h) { h.meshHash = 0xcafe; }},
