@@ -135,6 +135,50 @@ void bakeAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t s
     }
 }
 
+// The interreflected bake (one bounce) against a raw single-ray loop over its rays: rtcOccluded1 over
+// the direct pass's rays, rtcIntersect1 over the bounce's, nothing else.
+void interreflectedAgainstRaw(benchmark::State& state, const scene::Mesh& mesh, uint32_t samples, unsigned threads) {
+    bake::BakeOptions options;
+    options.transfer = bake::TransferKind::Interreflected;
+    options.bounces = 1;
+    options.samples = samples;
+    options.threads = threads;
+    const bake::RayScene scene({&mesh});
+    std::vector<bake::VertexRays> direct(mesh.positions.size()), bounce(mesh.positions.size());
+    uint64_t rayCount = 0;
+    for (size_t v = 0; v < direct.size(); ++v) {
+        direct[v] = bake::shadowRays(mesh, v, scene.sceneScale(), options, 0);
+        bounce[v] = bake::shadowRays(mesh, v, scene.sceneScale(), options, 1);
+        rayCount += direct[v].directions.size() + bounce[v].directions.size();
+    }
+    const float far = std::numeric_limits<float>::infinity();
+    std::vector<uint64_t> found(direct.size());
+    double bakeTime = 0, singleTime = 0, bakeCpu = 0, singleCpu = 0;
+    for (auto _ : state) {
+        const double bakeSeconds = seconds(bakeCpu, [&] {
+            benchmark::DoNotOptimize(bake::bakeTransfer(mesh, {&mesh}, options, 0, mesh.positions.size()));
+        });
+        const double singleSeconds = seconds(singleCpu, [&] {
+            bake::parallelFor(direct.size(), threads, [&](size_t v) {
+                uint64_t count = 0;
+                for (const glm::vec3& d : direct[v].directions) count += scene.occluded(direct[v].origin, d, 0.0f, far) ? 1 : 0;
+                for (const glm::vec3& d : bounce[v].directions) count += scene.intersect(bounce[v].origin, d, 0.0f) ? 1 : 0;
+                found[v] = count;
+            });
+        });
+        bakeTime += bakeSeconds;
+        singleTime += singleSeconds;
+        state.SetIterationTime(bakeSeconds + singleSeconds);
+    }
+    const auto traced = static_cast<double>(rayCount) * static_cast<double>(state.iterations());
+    state.counters["raw1_Mrays_s"] = traced / singleTime * 1e-6;
+    state.counters["bake_Mrays_s"] = traced / bakeTime * 1e-6;
+    state.counters["bake_vs_raw1"] = singleTime / bakeTime;
+    state.counters["raw1_Mrays_cpu_s"] = traced / singleCpu * 1e-6;
+    state.counters["bake_Mrays_cpu_s"] = traced / bakeCpu * 1e-6;
+    state.counters["threads"] = threads;
+}
+
 // 1, 2, 4, ... and every hardware thread: how the bake and its peers scale from one core to all.
 std::vector<unsigned> threadCounts() {
     const unsigned all = std::max(1u, std::thread::hardware_concurrency());
@@ -154,6 +198,12 @@ void registerBakeBenchmarks(const std::string& path, const std::vector<uint32_t>
                                       "/threads:" + std::to_string(threads);
             benchmark::RegisterBenchmark(label.c_str(), [mesh, samples, threads](benchmark::State& state) {
                 bakeAgainstRaw(state, *mesh, samples, threads);
+            })->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+            if (samples != 1024) continue;
+            const std::string interreflected = "BM_InterreflectedAgainstRaw/" + name + "/samples:" + std::to_string(samples) +
+                                               "/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(interreflected.c_str(), [mesh, samples, threads](benchmark::State& state) {
+                interreflectedAgainstRaw(state, *mesh, samples, threads);
             })->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
         }
     }

@@ -101,7 +101,57 @@ void occludedPackets(RTCScene scene, const glm::vec3& origin, std::span<const gl
     }
 }
 
+template <typename Packet, void (*trace)(const int*, RTCScene, RTCIntersectContext*, Packet*), int width>
+void intersectPackets(RTCScene scene, const glm::vec3& origin, std::span<const glm::vec3> directions, float near,
+                      std::span<std::optional<Hit>> hits) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) Packet packet;
+    alignas(64) int valid[width];
+    for (size_t begin = 0; begin < directions.size(); begin += width) {
+        const size_t count = std::min<size_t>(width, directions.size() - begin);
+        for (size_t k = 0; k < width; ++k) {
+            const glm::vec3& d = directions[begin + std::min(k, count - 1)];
+            valid[k] = k < count ? -1 : 0;
+            packet.ray.org_x[k] = origin.x;
+            packet.ray.org_y[k] = origin.y;
+            packet.ray.org_z[k] = origin.z;
+            packet.ray.dir_x[k] = d.x;
+            packet.ray.dir_y[k] = d.y;
+            packet.ray.dir_z[k] = d.z;
+            packet.ray.tnear[k] = near;
+            packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
+            packet.ray.time[k] = 0.0f;
+            packet.ray.mask[k] = 0xffffffffu;
+            packet.ray.id[k] = 0;
+            packet.ray.flags[k] = 0;
+            packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        trace(valid, scene, &context, &packet);
+        for (size_t k = 0; k < count; ++k) {
+            if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+                hits[begin + k].reset();
+            } else {
+                hits[begin + k] = Hit{packet.hit.geomID[k], packet.hit.primID[k], packet.hit.u[k], packet.hit.v[k], packet.ray.tfar[k]};
+            }
+        }
+    }
+}
+
 }  // namespace
+
+void RayScene::intersectFrom(const glm::vec3& origin, std::span<const glm::vec3> directions, float near,
+                             std::span<std::optional<Hit>> hits) const {
+    if (hits.size() < directions.size()) throw std::invalid_argument("intersectFrom: fewer results than rays");
+    switch (packetWidths_.back()) {
+        case 4: return intersectPackets<RTCRayHit4, rtcIntersect4, 4>(scene_, origin, directions, near, hits);
+        case 8: return intersectPackets<RTCRayHit8, rtcIntersect8, 8>(scene_, origin, directions, near, hits);
+        case 16: return intersectPackets<RTCRayHit16, rtcIntersect16, 16>(scene_, origin, directions, near, hits);
+        default:
+            for (size_t i = 0; i < directions.size(); ++i) hits[i] = intersect(origin, directions[i], near);
+    }
+}
 
 void RayScene::occludedFrom(const glm::vec3& origin, std::span<const glm::vec3> directions, float near, float far,
                             std::span<uint8_t> blocked, unsigned width) const {

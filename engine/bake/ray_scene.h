@@ -44,6 +44,10 @@ public:
     // The packet widths (1, 4, 8, 16) that Embree traces natively on this CPU, narrowest first.
     const std::vector<unsigned>& packetWidths() const { return packetWidths_; }
     std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float near) const;
+    // First hits of rays that share `origin`, traced as packets of the widest native width in the
+    // order given (coherent when the directions are): the same hits as intersect() one by one.
+    void intersectFrom(const glm::vec3& origin, std::span<const glm::vec3> directions, float near,
+                       std::span<std::optional<Hit>> hits) const;
     // The diagonal of the bounding box of every mesh: the scale that ray offsets follow.
     float sceneScale() const { return scale_; }
 

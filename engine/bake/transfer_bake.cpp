@@ -106,12 +106,15 @@ void bouncedTransfer(const scene::Mesh& mesh, size_t v, uint32_t bounce, const R
     if (!frame.defined) return;
     Generator g{vertexSeed(options.seed, v, bounce)};
     thread_local HemisphereSamples samples;
+    thread_local std::vector<std::optional<Hit>> hits;
     samples.generate(frame.normal, options, g);
+    hits.resize(samples.size());
+    scene.intersectFrom(frame.origin, samples.directions(), 0.0f, hits);
+    rays += samples.size();
     const double weight = 2 * kPi / static_cast<double>(samples.size());
     const size_t coefficients = sh::coefficientCount(options.order);
     for (size_t k = 0; k < samples.size(); ++k) {
-        ++rays;
-        const std::optional<Hit> hit = scene.intersect(frame.origin, samples.directions()[k], 0.0f);
+        const std::optional<Hit>& hit = hits[k];
         if (!hit || hit->mesh != 0) continue;  // mesh 0 is the receiver: only its transfer is known
         const uint32_t* triangle = &mesh.indices[3 * static_cast<size_t>(hit->triangle)];
         const double w[3] = {1.0 - hit->u - hit->v, hit->u, hit->v};
@@ -126,11 +129,11 @@ void bouncedTransfer(const scene::Mesh& mesh, size_t v, uint32_t bounce, const R
 
 }  // namespace
 
-VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options) {
+VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options, uint32_t pass) {
     const VertexFrame frame = frameOf(receiver, v, sceneScale);
     VertexRays rays{frame.origin, {}};
     if (!frame.defined) return rays;
-    Generator g{vertexSeed(options.seed, v, 0)};
+    Generator g{vertexSeed(options.seed, v, pass)};
     HemisphereSamples samples;
     samples.generate(frame.normal, options, g);
     rays.directions = samples.directions();

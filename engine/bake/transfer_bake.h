@@ -54,12 +54,12 @@ std::vector<float> bakeTransfer(const scene::Mesh& receiver, const std::vector<c
 
 // The shadow rays the bake traces for vertex `v` of `receiver`, in the order it traces them (tiles of
 // the sample grid, so that each packet is coherent): for benches and tests that trace the same rays
-// another way. No directions where the vertex has no normal.
+// another way. No directions where the vertex has no normal. Pass b > 0: the rays of bounce b.
 struct VertexRays {
     glm::vec3 origin{0.0f};
     std::vector<glm::vec3> directions;
 };
-VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options);
+VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options, uint32_t pass = 0);
 
 // The ray origin offset that keeps surfaces from shadowing themselves: proportional to the scene
 // scale (so 1 cm and 1 km scenes behave alike) and never below float resolution at the point.

@@ -213,8 +213,9 @@ const scene::Mesh& dataMesh(const std::string& name) {
     return found->second;
 }
 
-// Every shadow ray the bake traces, through rtcOccluded1 one by one and as packets of each native
-// width: the same rays must be blocked, on real scanned meshes (open, with holes) and a plane under
+// Every shadow ray the bake traces, through rtcOccluded1 one by one, as packets of each native width
+// and as the bake's stream: the same rays must be blocked (and packets of first hits find the same
+// hits as rtcIntersect1), on real scanned meshes (open, with holes) and a plane under
 // a sphere, for both samplers.
 TEST(TransferBakePackets, BlockExactlyTheRaysSingleRaysBlock) {
     const scene::Mesh plane = makeGrid(2.0f, 8, 0.0f), sphere = makeSphere({0, 1, 0}, 0.5f, 24, 48);
@@ -235,7 +236,7 @@ TEST(TransferBakePackets, BlockExactlyTheRaysSingleRaysBlock) {
         const RayScene scene(meshes);
         ASSERT_EQ(scene.packetWidths().front(), 1u);
         const BakeOptions o = options(TransferKind::Shadowed, 3, c.samples, c.sampler);
-        size_t rays = 0, blocked = 0, disagreeing = 0;
+        size_t rays = 0, blocked = 0, disagreeing = 0, streamDisagreeing = 0, hitsDisagreeing = 0;
         for (size_t v = 0; v < c.receiver->positions.size(); v += c.stride) {
             const VertexRays r = shadowRays(*c.receiver, v, scene.sceneScale(), o);
             std::vector<uint8_t> single(r.directions.size());
@@ -245,10 +246,25 @@ TEST(TransferBakePackets, BlockExactlyTheRaysSingleRaysBlock) {
                 scene.occludedFrom(r.origin, r.directions, 0.0f, 1e30f, packet, width);
                 for (size_t i = 0; i < single.size(); ++i) disagreeing += packet[i] != single[i] ? 1 : 0;
             }
+            std::vector<uint8_t> stream(r.directions.size(), 2);
+            scene.occludedStream(r.origin, r.directions, 0.0f, 1e30f, stream);
+            for (size_t i = 0; i < single.size(); ++i) streamDisagreeing += stream[i] != single[i] ? 1 : 0;
+            // First hits as packets (the bounce pass): hits at the same distance as one by one. (Where
+            // a scan has duplicated faces the two kernels may name either of two coincident triangles.)
+            std::vector<std::optional<Hit>> hits(r.directions.size());
+            scene.intersectFrom(r.origin, r.directions, 0.0f, hits);
+            for (size_t i = 0; i < single.size(); ++i) {
+                const std::optional<Hit> one = scene.intersect(r.origin, r.directions[i], 0.0f);
+                const bool same = one.has_value() == hits[i].has_value() &&
+                                  (!one || (one->mesh == hits[i]->mesh && std::abs(one->distance - hits[i]->distance) <= 1e-6f * one->distance));
+                hitsDisagreeing += same ? 0 : 1;
+            }
             rays += single.size();
             blocked += static_cast<size_t>(std::count(single.begin(), single.end(), 1));
         }
         EXPECT_EQ(disagreeing, 0u) << c.receiver->source;
+        EXPECT_EQ(streamDisagreeing, 0u) << c.receiver->source;
+        EXPECT_EQ(hitsDisagreeing, 0u) << c.receiver->source;
         // Both answers occur, so agreement is not trivial.
         EXPECT_GT(blocked, rays / 50) << c.receiver->source;
         EXPECT_LT(blocked, rays - rays / 50) << c.receiver->source;
