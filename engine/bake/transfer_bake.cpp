@@ -3,10 +3,9 @@
 #include "engine/bake/hemisphere_samples.h"
 #include "engine/bake/parallel_for.h"
 #include "engine/bake/sh_block_sum.h"
-#include "engine/sh/basis.h"
+#include "engine/sh/conventions.h"
 
 #include <algorithm>
-#include <array>
 #include <limits>
 #include <optional>
 #include <cmath>
