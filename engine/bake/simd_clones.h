@@ -2,7 +2,8 @@
 // program loads (GCC/Clang target_clones). Their files are compiled with floating-point contraction
 // off (engine/CMakeLists.txt), so every version performs the same IEEE operations on each element and
 // a bake has the same bits whichever version runs: shards baked on different machines still merge
-// into the unsharded file.
+// into the unsharded file. Sanitizer builds take the baseline version only: the clones' ifunc
+// resolvers run before the sanitizer runtime is set up.
 #pragma once
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
