@@ -84,6 +84,9 @@ if(NOT PHANTOM_CORE_ONLY)
     track/pose_filter.cpp
     track/pose_velocity.cpp
     track/render_pose.cpp
+    track/stereo_calibration.cpp
+    track/stereo_capture.cpp
+    track/stereo_chessboard.cpp
     track/synthetic_tag.cpp
     track/tag_detector.cpp
     track/tag_pose.cpp

@@ -93,6 +93,14 @@ target_link_libraries(phantom_tracking_tests PRIVATE phantom_track opencv_imgcod
 target_compile_definitions(phantom_tracking_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_tracking_tests DISCOVERY_TIMEOUT 60)
 
+# Stereo: the calibration file, the chessboard stereo calibration against OpenCV's stereoCalibrate on
+# OpenCV's left/right set, stereo input and the demo camera's stereo pair against the projection.
+add_executable(phantom_stereo_tests track/stereo_calibration_test.cpp track/stereo_chessboard_test.cpp
+  track/stereo_capture_test.cpp)
+target_link_libraries(phantom_stereo_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_calib3d GTest::gtest_main)
+target_compile_definitions(phantom_stereo_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_stereo_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(phantom_trace_cli_tests apps/trace_cli_test.cpp)
 target_include_directories(phantom_trace_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_trace_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)

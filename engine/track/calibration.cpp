@@ -69,16 +69,46 @@ void checkFrameSize(const Calibration& calibration, const std::string& source, i
     }
 }
 
-Calibration calibrateFromChessboards(const std::vector<std::filesystem::path>& images, const ChessboardSpec& board,
-                                     std::vector<std::string>* skipped) {
-    const cv::Size pattern(board.innerColumns, board.innerRows);
-    std::vector<cv::Point3f> boardPoints;
+std::vector<cv::Point3f> chessboardPoints(const ChessboardSpec& board) {
+    std::vector<cv::Point3f> points;
     for (int r = 0; r < board.innerRows; ++r) {
         for (int c = 0; c < board.innerColumns; ++c) {
-            boardPoints.emplace_back(static_cast<float>(c * board.squareSize), static_cast<float>(r * board.squareSize), 0.0f);
+            points.emplace_back(static_cast<float>(c * board.squareSize), static_cast<float>(r * board.squareSize), 0.0f);
         }
     }
-    std::vector<std::vector<cv::Point3f>> objectPoints;
+    return points;
+}
+
+std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& gray, const ChessboardSpec& board) {
+    std::vector<cv::Point2f> corners;
+    if (!cv::findChessboardCorners(gray, cv::Size(board.innerColumns, board.innerRows), corners,
+                                   cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+        return std::nullopt;
+    }
+    cv::cornerSubPix(gray, corners, cv::Size(11, 11), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 1e-3));
+    return corners;
+}
+
+Calibration calibrateFromCorners(const std::vector<std::vector<cv::Point2f>>& corners, const ChessboardSpec& board, cv::Size size) {
+    if (corners.size() < 3) {
+        throw CalibrationError("the " + std::to_string(board.innerColumns) + "x" + std::to_string(board.innerRows) +
+                               " board was found in " + std::to_string(corners.size()) + " image(s); at least 3 are needed");
+    }
+    const std::vector<std::vector<cv::Point3f>> objectPoints(corners.size(), chessboardPoints(board));
+    cv::Mat matrix, distortion;
+    std::vector<cv::Mat> rotations, translations;
+    Calibration calibration;
+    calibration.rmsError = cv::calibrateCamera(objectPoints, corners, size, matrix, distortion, rotations, translations);
+    calibration.cameraMatrix = cv::Matx33d(matrix);
+    calibration.distortion.assign(distortion.begin<double>(), distortion.end<double>());
+    calibration.width = size.width;
+    calibration.height = size.height;
+    return calibration;
+}
+
+Calibration calibrateFromChessboards(const std::vector<std::filesystem::path>& images, const ChessboardSpec& board,
+                                     std::vector<std::string>* skipped) {
     std::vector<std::vector<cv::Point2f>> imagePoints;
     cv::Size size;
     for (const std::filesystem::path& path : images) {
@@ -90,29 +120,14 @@ Calibration calibrateFromChessboards(const std::vector<std::filesystem::path>& i
                                    std::to_string(gray.rows) + ", the others are " + std::to_string(size.width) + "x" +
                                    std::to_string(size.height));
         }
-        std::vector<cv::Point2f> corners;
-        if (!cv::findChessboardCorners(gray, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+        std::optional<std::vector<cv::Point2f>> corners = findChessboard(gray, board);
+        if (!corners) {
             if (skipped) skipped->push_back(path.string());
             continue;
         }
-        cv::cornerSubPix(gray, corners, cv::Size(11, 11), cv::Size(-1, -1),
-                         cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 1e-3));
-        imagePoints.push_back(corners);
-        objectPoints.push_back(boardPoints);
+        imagePoints.push_back(std::move(*corners));
     }
-    if (imagePoints.size() < 3) {
-        throw CalibrationError("the " + std::to_string(board.innerColumns) + "x" + std::to_string(board.innerRows) +
-                               " board was found in " + std::to_string(imagePoints.size()) + " image(s); at least 3 are needed");
-    }
-    cv::Mat matrix, distortion;
-    std::vector<cv::Mat> rotations, translations;
-    Calibration calibration;
-    calibration.rmsError = cv::calibrateCamera(objectPoints, imagePoints, size, matrix, distortion, rotations, translations);
-    calibration.cameraMatrix = cv::Matx33d(matrix);
-    calibration.distortion.assign(distortion.begin<double>(), distortion.end<double>());
-    calibration.width = size.width;
-    calibration.height = size.height;
-    return calibration;
+    return calibrateFromCorners(imagePoints, board, size);
 }
 
 }  // namespace phantom::track

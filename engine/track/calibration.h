@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,6 +44,13 @@ struct ChessboardSpec {
     int innerRows = 6;
     double squareSize = 0.025;  // metres
 };
+
+// The board's inner corners in the board's frame (metres, z = 0), row after row: OpenCV's order.
+std::vector<cv::Point3f> chessboardPoints(const ChessboardSpec& board);
+// The board's inner corners in an 8-bit grey image, sub-pixel refined, or nullopt when not found.
+std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& gray, const ChessboardSpec& board);
+// Calibrates from the corners found in several images of `size` (at least three).
+Calibration calibrateFromCorners(const std::vector<std::vector<cv::Point2f>>& corners, const ChessboardSpec& board, cv::Size size);
 
 // Finds the board's inner corners in each image (sub-pixel refined) and calibrates. Images where
 // the board is not found are skipped and listed in `skipped`; fewer than three usable images is

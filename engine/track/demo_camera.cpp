@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -44,12 +45,45 @@ private:
     uint64_t next_ = 0;
 };
 
+class StereoDemoCamera final : public CaptureSource {
+public:
+    explicit StereoDemoCamera(StereoCalibration calibration) : calibration_(std::move(calibration)) {}
+
+    std::optional<CapturedFrame> read() override {
+        CapturedFrame frame;
+        frame.sequence = next_++;
+        StereoImages images = renderDemoStereoFrame(frame.sequence, calibration_);
+        frame.image = std::move(images.left);
+        frame.right = std::move(images.right);
+        frame.captureTime = std::chrono::steady_clock::now();
+        return frame;
+    }
+
+    std::string describe() const override {
+        return "demo: synthetic stereo camera orbiting a tag36h11 marker, " + std::to_string(calibration_.left.width) + "x" +
+               std::to_string(calibration_.left.height) + " per eye, baseline " + std::to_string(calibration_.baseline()) + " m";
+    }
+    bool live() const override { return false; }
+    cv::Size frameSize() const override { return {calibration_.left.width, calibration_.left.height}; }
+
+private:
+    StereoCalibration calibration_;
+    uint64_t next_ = 0;
+};
+
+bool distorts(const Calibration& calibration) {
+    return std::any_of(calibration.distortion.begin(), calibration.distortion.end(), [](double k) { return k != 0; });
+}
+
 }  // namespace
 
 cv::Mat renderDemoFrame(uint64_t sequence, cv::Size size) {
+    return renderDemoView(demoTruePose(sequence), demoCalibration(size), sequence + 1);
+}
+
+cv::Mat renderDemoView(const Pose& pose, const Calibration& calibration, uint64_t noiseSeed) {
     static const cv::Mat pattern = tag36h11Pattern(kDemoTagId);
-    const Calibration calibration = demoCalibration(size);
-    const Pose pose = demoTruePose(sequence);
+    const cv::Size size(calibration.width, calibration.height);
     cv::Mat gray(size, CV_8UC1, cv::Scalar(kBackground));
     const std::array<cv::Point2d, 4> table = projectTagCorners(2 * kTableHalfWidth, pose, calibration);
     // fillConvexPoly takes fixed-point vertices: 4 fractional bits keep the edge sub-pixel.
@@ -62,7 +96,7 @@ cv::Mat renderDemoFrame(uint64_t sequence, cv::Size size) {
     drawTag(gray, pattern, kDemoTagSize, pose, calibration);
     cv::GaussianBlur(gray, gray, cv::Size(0, 0), kBlurPixels);
     cv::Mat noise(size, CV_16SC1), noisy;
-    cv::RNG rng(sequence + 1);
+    cv::RNG rng(noiseSeed);
     rng.fill(noise, cv::RNG::NORMAL, 0, kNoiseLevels);
     gray.convertTo(noisy, CV_16SC1);
     noisy += noise;
@@ -104,12 +138,42 @@ Pose demoTruePose(uint64_t sequence) {
     return pose;
 }
 
+StereoCalibration demoStereoCalibration(cv::Size size) {
+    StereoCalibration stereo;
+    stereo.left = stereo.right = demoCalibration(size);
+    stereo.translation = cv::Vec3d(-kDemoBaseline, 0, 0);  // the right camera's centre is at +x in the left's frame
+    return stereo;
+}
+
+StereoImages renderDemoStereoFrame(uint64_t sequence, const StereoCalibration& calibration) {
+    const Pose left = demoTruePose(sequence);
+    // The right sensor's noise is its own: a seed no left frame uses.
+    const uint64_t rightSeed = sequence + 1 + (uint64_t{1} << 62);
+    return {renderDemoView(left, calibration.left, sequence + 1),
+            renderDemoView(rightCameraFromWorld(calibration, left), calibration.right, rightSeed)};
+}
+
 std::unique_ptr<CaptureSource> openDemoCamera(cv::Size size) {
     if (size.width < 64 || size.height < 64) {
         throw CaptureError("demo:" + std::to_string(size.width) + "x" + std::to_string(size.height) +
                            ": the demo camera needs at least 64x64 pixels");
     }
     return std::make_unique<DemoCamera>(size);
+}
+
+}  // namespace phantom::track
+
+namespace phantom::track {
+
+std::unique_ptr<CaptureSource> openStereoDemoCamera(const StereoCalibration& calibration) {
+    const int width = calibration.left.width, height = calibration.left.height;
+    if (width < 64 || height < 64) {
+        throw CaptureError("demo:" + std::to_string(width) + "x" + std::to_string(height) + ": the demo camera needs at least 64x64 pixels");
+    }
+    if (distorts(calibration.left) || distorts(calibration.right)) {
+        throw CaptureError("the stereo demo camera renders no lens distortion, but the stereo calibration has D1 or D2 non-zero");
+    }
+    return std::make_unique<StereoDemoCamera>(calibration);
 }
 
 }  // namespace phantom::track

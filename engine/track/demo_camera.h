@@ -7,6 +7,7 @@
 
 #include "engine/track/calibration.h"
 #include "engine/track/capture.h"
+#include "engine/track/stereo_calibration.h"
 #include "engine/track/tag_pose.h"
 
 #include <cstdint>
@@ -29,5 +30,27 @@ cv::Mat renderDemoFrame(uint64_t sequence, cv::Size size);
 
 // Throws CaptureError for a size below 64x64.
 std::unique_ptr<CaptureSource> openDemoCamera(cv::Size size);
+
+// The demo world (the light table and the marker, which never move) seen by any camera without
+// lens distortion, with sensor noise drawn from `noiseSeed`. renderDemoFrame(n, size) is this with
+// demoTruePose(n), demoCalibration(size) and the seed n + 1.
+cv::Mat renderDemoView(const Pose& cameraFromWorld, const Calibration& calibration, uint64_t noiseSeed);
+
+// The demo camera as a stereo pair: the left eye is the mono demo camera, the right one the same
+// camera 64 mm to its right (an adult's mean interpupillary distance), parallel to it.
+constexpr double kDemoBaseline = 0.064;
+StereoCalibration demoStereoCalibration(cv::Size size);
+
+struct StereoImages {
+    cv::Mat left, right;  // 8-bit BGR
+};
+// Frame `sequence` of the stereo demo camera: the left eye at demoTruePose(sequence) with
+// calibration.left (the mono frame when that is demoCalibration), the right eye at
+// rightCameraFromWorld of it with calibration.right, with its own sensor noise.
+StereoImages renderDemoStereoFrame(uint64_t sequence, const StereoCalibration& calibration);
+
+// A source whose frames carry both eyes (CapturedFrame::right). Throws CaptureError for an image
+// below 64x64 or a calibration with lens distortion (the demo renders none).
+std::unique_ptr<CaptureSource> openStereoDemoCamera(const StereoCalibration& calibration);
 
 }  // namespace phantom::track
