@@ -1,11 +1,13 @@
 // phantom-trace: the real world in, from the command line.
 //   detect     AprilTags in a photo, with both pose candidates, as JSON
-//   calibrate  a camera from chessboard photos, into OpenCV's YAML/XML format
+//   calibrate  a camera from chessboard photos, into OpenCV's YAML/XML format; with --stereo a
+//              camera pair from left/right pairs, into OpenCV's stereo format (M1 D1 M2 D2 R T)
 //   phantom    a phantom mesh traced as a polygon on the marker's plane
 #include "apps/common/cli.h"
 #include "apps/phantom-trace/polygon_window.h"
 #include "engine/track/calibration.h"
 #include "engine/track/phantom_trace.h"
+#include "engine/track/stereo_chessboard.h"
 #include "engine/track/tag_pose.h"
 
 #include <nlohmann/json.hpp>
@@ -80,6 +82,26 @@ json poseJson(const track::Pose& pose) {
             {"reprojection_error_px", pose.reprojectionError}};
 }
 
+int calibrateStereo(const std::vector<std::string>& left, const std::vector<std::string>& right, const track::ChessboardSpec& board,
+                    const std::string& out) {
+    if (left.empty() || right.empty()) throw CLI::ValidationError("--stereo", "give the pairs' photos with --left L... and --right R...");
+    if (left.size() != right.size()) {
+        throw CLI::ValidationError("--left/--right", std::to_string(left.size()) + " left and " + std::to_string(right.size()) +
+                                                         " right photos: they must be pairs, in the same order");
+    }
+    apps::checkOutputFile("--out", out);
+    const track::StereoChessboardResult result = track::calibrateStereoFromChessboards(
+        std::vector<std::filesystem::path>(left.begin(), left.end()), std::vector<std::filesystem::path>(right.begin(), right.end()), board);
+    const track::StereoCalibration& c = result.calibration;
+    track::writeStereoCalibration(out, c);
+    for (const std::string& s : result.skipped) std::printf("skipped %s\n", s.c_str());
+    std::printf("stereo calibrated from %zu of %zu pairs (%zu skipped): left fx %.3f fy %.3f cx %.3f cy %.3f, RMS %.3f px; "
+                "right fx %.3f fy %.3f cx %.3f cy %.3f, RMS %.3f px; baseline %.5f m; wrote %s\n",
+                result.views.left.size(), result.pairs, result.skipped.size(), c.left.fx(), c.left.fy(), c.left.cx(), c.left.cy(),
+                c.left.rmsError, c.right.fx(), c.right.fy(), c.right.cx(), c.right.cy(), c.right.rmsError, c.baseline(), out.c_str());
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,7 +114,8 @@ int main(int argc, char** argv) {
     bool interactive = false;
     CameraOptions camera;
     track::DetectorSettings detector;
-    std::vector<std::string> images;
+    std::vector<std::string> images, leftImages, rightImages;
+    bool stereo = false;
 
     CLI::App* detect = app.add_subcommand("detect", "detect tags; print JSON: id, corners (OpenCV pixels, apriltag order), "
                                                     "decision margin, the chosen pose and the other candidate");
@@ -106,7 +129,11 @@ int main(int argc, char** argv) {
         [](std::string& text) { return std::regex_match(text, std::regex(R"([1-9]\d?x[1-9]\d?)")) ? "" : "expected COLUMNSxROWS"; },
         "COLUMNSxROWS"));
     calibrate->add_option("--square", square, "square edge, metres")->check(apps::numberIn(0, kMaxSquare, true));
-    calibrate->add_option("IMAGES", images, "the chessboard photos")->required();
+    auto* monoImages = calibrate->add_option("IMAGES", images, "the chessboard photos (one camera)");
+    auto* stereoFlag = calibrate->add_flag("--stereo", stereo, "calibrate a camera pair from --left/--right pairs (OpenCV's stereo format)")
+                           ->excludes(monoImages);
+    calibrate->add_option("--left", leftImages, "with --stereo: the left camera's photos, in pair order")->needs(stereoFlag);
+    calibrate->add_option("--right", rightImages, "with --stereo: the right camera's photos, the same count and order")->needs(stereoFlag);
     calibrate->add_option("--out", out, "calibration file to write (.yml or .xml)")->required();
 
     CLI::App* trace = app.add_subcommand("phantom", "back-project a traced polygon onto the marker plane and write a mesh");
@@ -125,9 +152,11 @@ int main(int argc, char** argv) {
 
     return apps::runMain(app, argc, argv, [&]() -> int {
         if (calibrate->parsed()) {
-            apps::checkOutputFile("--out", out);
             const auto x = board.find('x');
             track::ChessboardSpec spec{std::stoi(board.substr(0, x)), std::stoi(board.substr(x + 1)), square};
+            if (stereo) return calibrateStereo(leftImages, rightImages, spec, out);
+            if (images.empty()) throw CLI::ValidationError("IMAGES", "give the chessboard photos (or --stereo with --left and --right)");
+            apps::checkOutputFile("--out", out);
             std::vector<std::filesystem::path> paths(images.begin(), images.end());
             std::vector<std::string> skipped;
             const track::Calibration calibration = track::calibrateFromChessboards(paths, spec, &skipped);

@@ -53,6 +53,60 @@ TEST(PhantomTrace, CalibrateWritesOpenCvsFormatWithinOnePercentOfTheReference) {
     EXPECT_EQ(static_cast<int>(file["image_width"]), 640);
 }
 
+std::string calibSide(const std::string& side, const std::vector<int>& indices) {
+    std::string images;
+    for (int i : indices) images += std::string(" '" PHANTOM_TEST_DATA "/calib/") + side + (i < 10 ? "0" : "") + std::to_string(i) + ".jpg'";
+    return images;
+}
+
+// The set's baseline from OpenCV's own stereoCalibrate (CALIB_FIX_INTRINSIC, our intrinsics, the
+// same pairs; tests/track/stereo_chessboard_test.cpp compares the two solvers in full).
+constexpr double kOpenCvSetBaseline = 0.08362;
+
+TEST(PhantomTrace, CalibrateStereoWritesOpenCvsStereoFormat) {
+    const auto dir = freshDirectory("trace-calibrate-stereo");
+    const std::vector<int> pairs = {1, 2, 3, 4, 5, 6, 7, 8, 9, 11, 12, 13, 14};
+    auto run = runProgram(PHANTOM_TRACE_PATH, "calibrate --stereo --board 9x6 --square 0.025 --left" + calibSide("left", pairs) +
+                                                  " --right" + calibSide("right", pairs) + " --out stereo.yml",
+                          dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("stereo calibrated from 13 of 13 pairs (0 skipped)"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("baseline 0.08"), std::string::npos) << run.output;
+    cv::FileStorage file((dir / "stereo.yml").string(), cv::FileStorage::READ);
+    cv::Mat m1, d1, m2, d2, r, t;
+    file["M1"] >> m1;
+    file["D1"] >> d1;
+    file["M2"] >> m2;
+    file["D2"] >> d2;
+    file["R"] >> r;
+    file["T"] >> t;
+    EXPECT_EQ(m1.size(), cv::Size(3, 3));
+    EXPECT_EQ(m2.size(), cv::Size(3, 3));
+    EXPECT_EQ(d1.total(), 5u);
+    EXPECT_EQ(d2.total(), 5u);
+    EXPECT_EQ(r.size(), cv::Size(3, 3));
+    ASSERT_EQ(t.total(), 3u);
+    EXPECT_NEAR(cv::norm(t), kOpenCvSetBaseline, 0.01 * kOpenCvSetBaseline);
+    EXPECT_LT(t.at<double>(0), 0.0) << "the right camera stands at +x of the left: T = -R C has x < 0";
+    EXPECT_EQ(static_cast<int>(file["image_width"]), 640);
+    EXPECT_EQ(static_cast<int>(file["image_height"]), 480);
+}
+
+TEST(PhantomTrace, CalibrateStereoBadInputs) {
+    const auto dir = freshDirectory("trace-calibrate-stereo-bad");
+    const std::string three = calibSide("left", {1, 2, 3}), threeRight = calibSide("right", {1, 2, 3});
+    auto unequal = runProgram(PHANTOM_TRACE_PATH, "calibrate --stereo --left" + three + " --right" + calibSide("right", {1, 2}) + " --out s.yml", dir);
+    EXPECT_EQ(unequal.exitCode, 2);
+    EXPECT_NE(unequal.output.find("3 left and 2 right photos"), std::string::npos) << unequal.output;
+    EXPECT_EQ(runProgram(PHANTOM_TRACE_PATH, "calibrate --left" + three + " --right" + threeRight + " --out s.yml", dir).exitCode, 2);
+    EXPECT_EQ(runProgram(PHANTOM_TRACE_PATH, "calibrate --stereo --left" + three + " --out s.yml", dir).exitCode, 2);
+    EXPECT_EQ(runProgram(PHANTOM_TRACE_PATH, "calibrate --out s.yml", dir).exitCode, 2);
+    auto wrongBoard = runProgram(PHANTOM_TRACE_PATH, "calibrate --stereo --board 7x5 --left" + three + " --right" + threeRight + " --out s.yml", dir);
+    EXPECT_EQ(wrongBoard.exitCode, 1);
+    EXPECT_NE(wrongBoard.output.find("found in both images of 0 pair(s)"), std::string::npos) << wrongBoard.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "s.yml"));
+}
+
 TEST(PhantomTrace, APolygonOnATagsCornersBecomesTheTagsSquareInMetres) {
     const auto dir = freshDirectory("trace-phantom");
     auto detect = runProgram(PHANTOM_TRACE_PATH, "detect --image " + kDuck + kDuckCamera + " --decimate 1", dir);
