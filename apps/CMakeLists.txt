@@ -16,7 +16,8 @@ target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common n
 add_library(phantom_scene_runtime STATIC
   phantom-hmd/scene_assets.cpp
   phantom-hmd/scene_frame.cpp
-  phantom-hmd/scene_run.cpp)
+  phantom-hmd/scene_run.cpp
+  phantom-hmd/stereo_input.cpp)
 target_link_libraries(phantom_scene_runtime PUBLIC phantom_hmd_lib phantom_scene_file phantom_track phantom_bake phantom_sh
   opencv_imgcodecs)
 

@@ -45,6 +45,14 @@ target_compile_definitions(phantom_hmd_cli_tests PRIVATE PHANTOM_HMD_PATH="$<TAR
 add_dependencies(phantom_hmd_cli_tests phantom-hmd)
 gtest_discover_tests(phantom_hmd_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
 
+add_executable(phantom_hmd_stereo_cli_tests apps/hmd_stereo_input_test.cpp)
+target_link_libraries(phantom_hmd_stereo_cli_tests PRIVATE GTest::gtest_main)
+target_include_directories(phantom_hmd_stereo_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(phantom_hmd_stereo_cli_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(phantom_hmd_stereo_cli_tests phantom-hmd)
+gtest_discover_tests(phantom_hmd_stereo_cli_tests DISCOVERY_TIMEOUT 60)
+
 # Spherical harmonics and light probes (CPU; real probes copied into tests/data/hdr).
 add_executable(phantom_sh_tests
   sh/basis_test.cpp

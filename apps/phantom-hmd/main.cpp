@@ -6,6 +6,7 @@
 #include "apps/phantom-hmd/demo_frame.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_run.h"
+#include "apps/phantom-hmd/stereo_input.h"
 #include "apps/phantom-hmd/stop_signal.h"
 #include "engine/track/tag_detector.h"
 #include "engine/io/atomic_file.h"
@@ -28,6 +29,7 @@ struct Options {
     std::string stats;
     std::string dumpGraph;
     bool stereo = false;
+    apps::StereoInputOptions stereoInput;
     bool listDevices = false;
     std::string scene;
     std::string input;
@@ -143,12 +145,13 @@ int main(int argc, char** argv) {
     app.add_option("--out", options.out, "directory for the output image(s)");
     app.add_option("--stats", options.stats, "write frame and per-pass GPU timings as JSON");
     app.add_option("--dump-graph", options.dumpGraph, "write the compiled frame graph (.dot: Graphviz, else text)");
-    app.add_flag("--stereo", options.stereo, "two views rendered with multiview");
+    auto* stereo = app.add_flag("--stereo", options.stereo, "two views rendered with multiview");
     app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices (index, name, type) and exit");
     auto* scene = app.add_option("--scene", options.scene, "run a scene file (docs/scene-format.md)");
     app.add_option("--input", options.input,
                    "capture source, instead of the scene's: IMAGE, PATTERN_%04d.png, VIDEO, cam:N, demo[:WxH]")
         ->needs(scene);
+    apps::addStereoInputOptions(app, options.stereoInput, stereo, scene);
     app.add_option("--pace", options.paceFps, "play a file input as a live camera at this many frames per second")
         ->needs(scene)
         ->check(apps::numberIn(0, 1000, true));
@@ -179,7 +182,11 @@ int main(int argc, char** argv) {
         apps::checkOutputFile("--stats", options.stats);
         apps::checkOutputFile("--dump-graph", options.dumpGraph);
         if (!options.scene.empty()) {
-            if (options.stereo) throw CLI::ValidationError("--stereo", "scenes render one view for now");
+            if (options.stereo) {
+                // The stereo input is opened and checked against its calibration before the refusal.
+                if (!options.input.empty()) apps::openStereoInput(apps::resolveStereoInput(options.stereoInput, options.input));
+                throw CLI::ValidationError("--stereo", "scenes render one view for now");
+            }
             apps::SceneRunOptions run{options.device, options.scene, options.input, options.frames, options.framesInFlight,
                                       options.paceFps, options.out, options.stats, options.dumpGraph, {}, std::nullopt};
             apps::SceneOverrides& o = run.overrides;
