@@ -108,7 +108,12 @@ TEST(StereoChessboard, AgreesWithOpenCvStereoCalibrateOnOpenCvsSet) {
                                                  cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-10));
     const cv::Vec3d openCvT(translation);
     const double baselineRatio = c.baseline() / cv::norm(openCvT);
-    const double rotationDegrees = rotationAngle(c.rotation, cv::Matx33d(rotation)) / kDegree;
+    // The difference's angle from its antisymmetric part (|axis| sin angle): exact for small angles,
+    // where acos of the trace (and cv::Rodrigues below 1e-5 rad) rounds to 0.
+    const cv::Matx33d d = c.rotation.t() * cv::Matx33d(rotation);
+    const double sine = 0.5 * cv::norm(cv::Vec3d(d(2, 1) - d(1, 2), d(0, 2) - d(2, 0), d(1, 0) - d(0, 1)));
+    const double rotationDegrees = std::asin(std::min(sine, 1.0)) / kDegree;
+    EXPECT_NEAR(rotationDegrees, rotationAngle(c.rotation, cv::Matx33d(rotation)) / kDegree, 1e-3);
     std::printf("ours: baseline %.6f m, RMS left %.4f right %.4f px (mono %.4f %.4f); OpenCV: baseline %.6f m, RMS %.4f; "
                 "baseline ratio %.9f, rotation difference %.2e deg, skipped %zu\n",
                 c.baseline(), c.left.rmsError, c.right.rmsError, ours.monoRmsLeft, ours.monoRmsRight, cv::norm(openCvT), openCvRms,
