@@ -155,7 +155,9 @@ int main(int argc, char** argv) {
     app.add_option("--pace", options.paceFps, "play a file input as a live camera at this many frames per second")
         ->needs(scene)
         ->check(apps::numberIn(0, 1000, true));
-    app.add_option("--calib", options.calib, "OpenCV calibration (YAML/XML) instead of the scene's camera")->needs(scene);
+    app.add_option("--calib", options.calib, "OpenCV calibration (YAML/XML) instead of the scene's camera")
+        ->needs(scene)
+        ->excludes(app.get_option("--stereo-calibration"));
     auto* quality = app.add_option("--quality", options.quality, "speed against accuracy: fast, balanced or reference")
                         ->check(CLI::IsMember({"fast", "balanced", "reference"}))
                         ->needs(scene);

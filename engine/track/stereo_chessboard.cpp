@@ -54,9 +54,9 @@ double median(std::vector<double> values) {
 }
 
 // Initial R, T: the chordal mean of the pairs' relative rotations and the component-wise median of
-// their translations, over the pairs whose rotation is not an outlier.
-void robustMean(const std::vector<cv::Matx33d>& rotations, const std::vector<cv::Vec3d>& translations, cv::Matx33d& rotation,
-                cv::Vec3d& translation) {
+// their translations, over the pairs whose rotation is not an outlier. Returns the outliers.
+std::vector<size_t> robustMean(const std::vector<cv::Matx33d>& rotations, const std::vector<cv::Vec3d>& translations, cv::Matx33d& rotation,
+                               cv::Vec3d& translation) {
     cv::Matx33d sum = cv::Matx33d::zeros();
     for (const cv::Matx33d& r : rotations) sum += r;
     const cv::Matx33d first = nearestRotation(sum);
@@ -65,8 +65,12 @@ void robustMean(const std::vector<cv::Matx33d>& rotations, const std::vector<cv:
     const double limit = std::max(kOutlierMedians * median(deviation), kOutlierFloorRadians);
     sum = cv::Matx33d::zeros();
     std::vector<double> tx, ty, tz;
+    std::vector<size_t> outliers;
     for (size_t i = 0; i < rotations.size(); ++i) {
-        if (deviation[i] > limit) continue;
+        if (deviation[i] > limit) {
+            outliers.push_back(i);
+            continue;
+        }
         sum += rotations[i];
         tx.push_back(translations[i][0]);
         ty.push_back(translations[i][1]);
@@ -74,6 +78,7 @@ void robustMean(const std::vector<cv::Matx33d>& rotations, const std::vector<cv:
     }
     rotation = nearestRotation(sum);
     translation = cv::Vec3d(median(tx), median(ty), median(tz));
+    return outliers;
 }
 
 // The joint problem's parameters: [r_rel, T, (r_i, t_i) per pair] with r as rotation vectors.
@@ -212,9 +217,20 @@ StereoExtrinsics estimateStereoExtrinsics(const StereoBoardViews& views, const C
     }
     cv::Matx33d rotation;
     cv::Vec3d translation;
-    robustMean(rotations, translations, rotation, translation);
+    StereoExtrinsics result;
+    result.outliers = robustMean(rotations, translations, rotation, translation);
+    StereoBoardViews inliers;
+    inliers.board = views.board;
+    std::vector<BoardPose> inlierPoses;
+    for (size_t i = 0; i < views.left.size(); ++i) {
+        if (std::find(result.outliers.begin(), result.outliers.end(), i) != result.outliers.end()) continue;
+        inliers.left.push_back(views.left[i]);
+        inliers.right.push_back(views.right[i]);
+        inlierPoses.push_back(leftPoses[i]);
+    }
+    leftPoses = std::move(inlierPoses);
 
-    const StereoProblem problem(views, left, right);
+    const StereoProblem problem(inliers, left, right);
     cv::Mat p(problem.parameterCount(), 1, CV_64F);
     cv::Vec3d rvec;
     cv::Rodrigues(rotation, rvec);
@@ -228,7 +244,6 @@ StereoExtrinsics estimateStereoExtrinsics(const StereoBoardViews& views, const C
             p.at<double>(9 + 6 * static_cast<int>(i) + k) = leftPoses[i].tvec[k];
         }
     }
-    StereoExtrinsics result;
     result.iterations = levenbergMarquardt(problem, p);
     result.rotation = rotationOf(cv::Vec3d(p.at<double>(0), p.at<double>(1), p.at<double>(2)));
     result.translation = cv::Vec3d(p.at<double>(3), p.at<double>(4), p.at<double>(5));
@@ -249,6 +264,7 @@ StereoChessboardResult calibrateStereoFromChessboards(const std::vector<std::fil
     result.pairs = leftImages.size();
     result.views.board = chessboardPoints(board);
     std::vector<std::vector<cv::Point2f>> allLeft, allRight;
+    std::vector<size_t> usedPairs;  // per entry of result.views, its index in the image lists
     cv::Size size;
     auto detect = [&](const std::filesystem::path& path, std::vector<std::vector<cv::Point2f>>& all) {
         const cv::Mat gray = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
@@ -266,6 +282,7 @@ StereoChessboardResult calibrateStereoFromChessboards(const std::vector<std::fil
         const auto l = detect(leftImages[i], allLeft);
         const auto r = detect(rightImages[i], allRight);
         if (l && r) {
+            usedPairs.push_back(i);
             result.views.left.push_back(*l);
             result.views.right.push_back(*r);
             continue;
@@ -283,6 +300,13 @@ StereoChessboardResult calibrateStereoFromChessboards(const std::vector<std::fil
     result.monoRmsLeft = c.left.rmsError;
     result.monoRmsRight = c.right.rmsError;
     const StereoExtrinsics extrinsics = estimateStereoExtrinsics(result.views, c.left, c.right);
+    for (auto outlier = extrinsics.outliers.rbegin(); outlier != extrinsics.outliers.rend(); ++outlier) {
+        const size_t pair = usedPairs[*outlier];
+        result.skipped.push_back(leftImages[pair].string() + " / " + rightImages[pair].string() +
+                                 ": the two board poses disagree with the other pairs' (corners flipped or misdetected)");
+        result.views.left.erase(result.views.left.begin() + static_cast<long>(*outlier));
+        result.views.right.erase(result.views.right.begin() + static_cast<long>(*outlier));
+    }
     c.rotation = extrinsics.rotation;
     c.translation = extrinsics.translation;
     c.left.rmsError = extrinsics.rmsLeft;

@@ -2,8 +2,9 @@
 // calibration (calibration.h) of all its images that show the board; the extrinsics (R, T) are our
 // own estimate: per pair, the right-from-left pose of the two solvePnP board poses, averaged
 // robustly (chordal mean of the rotations without the outlying pairs, median translation), then
-// refined by Levenberg-Marquardt over R, T and every pair's left board pose, minimising the
-// reprojection error of both cameras with the intrinsics fixed.
+// refined by Levenberg-Marquardt over R, T and every remaining pair's left board pose, minimising
+// the reprojection error of both cameras with the intrinsics fixed. An outlying pair (a board
+// whose corners one camera ordered the other way round) is left out and listed as skipped.
 #pragma once
 
 #include "engine/track/stereo_calibration.h"
@@ -24,6 +25,7 @@ struct StereoExtrinsics {
     cv::Matx33d rotation = cv::Matx33d::eye();
     cv::Vec3d translation{0, 0, 0};
     double rmsLeft = 0, rmsRight = 0;  // reprojection RMS of each camera at the solution, pixels
+    std::vector<size_t> outliers;  // pairs (indices into the views) left out: their relative rotation is far from the others
     int iterations = 0;
 };
 
@@ -32,7 +34,7 @@ StereoExtrinsics estimateStereoExtrinsics(const StereoBoardViews& views, const C
 
 struct StereoChessboardResult {
     StereoCalibration calibration;  // left/right.rmsError: each camera's RMS under the stereo solution
-    StereoBoardViews views;
+    StereoBoardViews views;  // the pairs the extrinsics were estimated from
     double monoRmsLeft = 0, monoRmsRight = 0;  // each camera's own calibration RMS
     size_t pairs = 0;  // pairs given
     std::vector<std::string> skipped;  // one line per pair left out, naming the pair and the side(s)

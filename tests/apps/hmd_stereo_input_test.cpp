@@ -42,6 +42,9 @@ TEST(PhantomHmdStereoInput, FlagsThatNeedEachOtherAreUsageErrors) {
     EXPECT_NE(noCalibration.output.find("needs --stereo-calibration FILE"), std::string::npos) << noCalibration.output;
     auto badLayout = runHmd(kLeft + " --input-layout top-bottom", dir);
     EXPECT_EQ(badLayout.exitCode, 2) << badLayout.output;
+    auto twoCalibrations = runHmd(kLeft + kRight + " --stereo-calibration s.yml --calib c.yml", dir);
+    EXPECT_EQ(twoCalibrations.exitCode, 2) << twoCalibrations.output;
+    EXPECT_NE(twoCalibrations.output.find("excludes"), std::string::npos) << twoCalibrations.output;
     auto both = runHmd(kLeft + kRight + " --input-layout side-by-side", dir);
     EXPECT_EQ(both.exitCode, 2) << both.output;
     EXPECT_NE(both.output.find("--input-right cannot go with it"), std::string::npos) << both.output;

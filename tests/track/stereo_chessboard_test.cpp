@@ -8,6 +8,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -80,6 +81,31 @@ TEST(StereoExtrinsics, RecoversAKnownRigFromSyntheticViews) {
             EXPECT_NEAR(found.rmsRight, sigma * std::sqrt(2.0), 0.05);
         }
     }
+}
+
+// A 9x6 board turned half round looks the same: a camera may number its corners from the other
+// end. Such a pair's relative pose is far off the others' and must not pull the solution.
+TEST(StereoExtrinsics, LeavesOutAPairWithItsCornersNumberedTheOtherWay) {
+    Calibration camera;
+    camera.cameraMatrix = cv::Matx33d(650, 0, 320, 0, 650, 240, 0, 0, 1);
+    camera.distortion = {0, 0, 0, 0, 0};
+    camera.width = 640;
+    camera.height = 480;
+    const cv::Matx33d rotation = rotationAbout({0, 1.5 * kDegree, 0});
+    const cv::Vec3d translation(-0.065, 0, 0);
+    StereoBoardViews views;
+    views.board = chessboardPoints({9, 6, 0.025});
+    for (int i = 0; i < 6; ++i) {
+        const cv::Matx33d boardRotation = rotationAbout({0.3 * std::cos(i), 0.4 * std::sin(i), 0.1 * i});
+        const cv::Vec3d boardTranslation(-0.1, -0.06, 0.5 + 0.04 * i);
+        views.left.push_back(project(views.board, boardRotation, boardTranslation, camera, nullptr, 0));
+        views.right.push_back(project(views.board, rotation * boardRotation, rotation * boardTranslation + translation, camera, nullptr, 0));
+    }
+    std::reverse(views.right[2].begin(), views.right[2].end());
+    const StereoExtrinsics found = estimateStereoExtrinsics(views, camera, camera);
+    EXPECT_EQ(found.outliers, std::vector<size_t>{2});
+    EXPECT_LT(rotationAngle(found.rotation, rotation) / kDegree, 1e-4);
+    EXPECT_LT(cv::norm(found.translation - translation), 1e-6);
 }
 
 std::vector<fs::path> side(const char* name) {
