@@ -45,6 +45,14 @@ target_compile_definitions(phantom_hmd_cli_tests PRIVATE PHANTOM_HMD_PATH="$<TAR
 add_dependencies(phantom_hmd_cli_tests phantom-hmd)
 gtest_discover_tests(phantom_hmd_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
 
+add_executable(phantom_hmd_stereo_cli_tests apps/hmd_stereo_input_test.cpp)
+target_link_libraries(phantom_hmd_stereo_cli_tests PRIVATE GTest::gtest_main)
+target_include_directories(phantom_hmd_stereo_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(phantom_hmd_stereo_cli_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(phantom_hmd_stereo_cli_tests phantom-hmd)
+gtest_discover_tests(phantom_hmd_stereo_cli_tests DISCOVERY_TIMEOUT 60)
+
 # Spherical harmonics and light probes (CPU; real probes copied into tests/data/hdr).
 add_executable(phantom_sh_tests
   sh/basis_test.cpp
@@ -93,6 +101,14 @@ add_executable(phantom_tracking_tests track/capture_test.cpp track/capture_threa
 target_link_libraries(phantom_tracking_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_videoio opencv_calib3d GTest::gtest_main)
 target_compile_definitions(phantom_tracking_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_tracking_tests DISCOVERY_TIMEOUT 60)
+
+# Stereo: the calibration file, the chessboard stereo calibration against OpenCV's stereoCalibrate on
+# OpenCV's left/right set, stereo input and the demo camera's stereo pair against the projection.
+add_executable(phantom_stereo_tests track/stereo_calibration_test.cpp track/stereo_chessboard_test.cpp
+  track/stereo_capture_test.cpp)
+target_link_libraries(phantom_stereo_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_calib3d GTest::gtest_main)
+target_compile_definitions(phantom_stereo_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_stereo_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(phantom_trace_cli_tests apps/trace_cli_test.cpp)
 target_include_directories(phantom_trace_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
