@@ -39,9 +39,11 @@ if(NOT PHANTOM_CORE_ONLY)
   add_library(phantom_sh STATIC
     sh/basis.cpp
     sh/irradiance.cpp
+    sh/latlong_projection.cpp
     sh/lighting_order.cpp
     sh/probe.cpp
     sh/probe_io.cpp
+    sh/probe_io_pfm.cpp
     sh/probe_io_radiance.cpp
     sh/quadrature.cpp
     sh/rotation.cpp)

@@ -48,6 +48,8 @@ gtest_discover_tests(phantom_hmd_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIR
 # Spherical harmonics and light probes (CPU; real probes copied into tests/data/hdr).
 add_executable(phantom_sh_tests
   sh/basis_test.cpp
+  sh/latlong_convention_test.cpp
+  sh/latlong_projection_test.cpp
   sh/lighting_order_test.cpp
   sh/probe_data_test.cpp
   sh/projection_test.cpp

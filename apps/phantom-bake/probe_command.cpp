@@ -13,18 +13,12 @@ namespace phantom::apps {
 
 namespace {
 
-const char* layoutName(sh::ProbeLayout layout) {
-    switch (layout) {
-        case sh::ProbeLayout::LatLong: return "latlong";
-        case sh::ProbeLayout::AngularMap: return "angular";
-        case sh::ProbeLayout::CubeStrip: return "cube-strip";
-        case sh::ProbeLayout::CubeCross: return "cube-cross";
-    }
-    return "?";
-}
-
-nlohmann::json conventions() {
-    return {{"basis", "real spherical harmonics, orthonormal on the unit sphere"},
+// `latlong_pixels` says where the lat-long pixels sat (docs/sh-conventions.md); null for other layouts.
+nlohmann::json conventions(const sh::Probe& probe) {
+    const nlohmann::json pixels =
+        probe.layout == sh::ProbeLayout::LatLong ? nlohmann::json(sh::latLongPixelsName(probe.latLongPixels)) : nlohmann::json();
+    return {{"latlong_pixels", pixels},
+            {{"basis", "real spherical harmonics, orthonormal on the unit sphere"},
             {"condon_shortley_phase", false},
             {"polar_axis", "+z"},
             {"azimuth", "atan2(y, x), from +x towards +y; m<0 uses sin(|m| phi), m>0 cos(m phi)"},
@@ -44,25 +38,34 @@ void addProbeCommand(CLI::App& app, ProbeCommandOptions& options) {
     probe->add_option("--sun-threshold", options.sunThreshold,
                       "extract pixels brighter than this many times the median as a directional light (0: off)")
         ->check(numberIn(0.0, 1e6));
+    probe->add_option("--layout", options.layout, "instead of the file's: latlong, angular, cube-strip, cube-cross")
+        ->check(CLI::IsMember({"latlong", "angular", "cube-strip", "cube-cross"}));
+    probe->add_option("--convention", options.convention,
+                      "lat-long pixels instead of the file's: openexr (centres on poles and seam), centred")
+        ->check(CLI::IsMember({"openexr", "centred"}));
     probe->add_flag("--clamp-nonfinite", options.clampNonFinite, "replace NaN and infinity by 0 instead of failing");
     probe->add_flag("--json", options.json, "print JSON");
 }
 
 int runProbeCommand(const ProbeCommandOptions& options) {
     sh::ProbeLoadReport report;
-    sh::Probe probe = sh::loadProbe(options.envmap, {options.clampNonFinite}, &report);
+    sh::ProbeLoadOptions load;
+    load.clampNonFinite = options.clampNonFinite;
+    if (!options.layout.empty()) load.layout = sh::parseProbeLayout(options.layout);
+    if (!options.convention.empty()) load.latLongPixels = sh::parseLatLongPixels(options.convention);
+    sh::Probe probe = sh::loadProbe(options.envmap, load, &report);
     const std::optional<sh::DirectionalLight> sun = sh::extractSun(probe, options.sunThreshold);
     const sh::ShRgb coefficients = sh::applyWindow(sh::project(probe, options.order), sh::parseWindow(options.window));
 
     if (options.json) {
         nlohmann::json json;
         json["source"] = options.envmap;
-        json["layout"] = layoutName(probe.layout);
+        json["layout"] = sh::probeLayoutName(probe.layout);
         json["width"] = probe.width;
         json["height"] = probe.height;
         json["order"] = options.order;
         json["window"] = options.window;
-        json["conventions"] = conventions();
+        json["conventions"] = conventions(probe);
         nlohmann::json list = nlohmann::json::array();
         for (const glm::dvec3& c : coefficients.coefficients) list.push_back({c.x, c.y, c.z});
         json["coefficients"] = list;
@@ -76,10 +79,12 @@ int runProbeCommand(const ProbeCommandOptions& options) {
         std::printf("%s\n", json.dump(2).c_str());
         return 0;
     }
-    std::printf("%s: %s %ux%u, order %d, window %s (real SH, no Condon-Shortley phase, +z polar axis, "
+    std::printf("%s: %s%s%s %ux%u, order %d, window %s (real SH, no Condon-Shortley phase, +z polar axis, "
                 "OpenEXR envmap frame)\n",
-                options.envmap.c_str(), layoutName(probe.layout), probe.width, probe.height, options.order,
-                options.window.c_str());
+                options.envmap.c_str(), sh::probeLayoutName(probe.layout),
+                probe.layout == sh::ProbeLayout::LatLong ? " pixels " : "",
+                probe.layout == sh::ProbeLayout::LatLong ? sh::latLongPixelsName(probe.latLongPixels) : "", probe.width,
+                probe.height, options.order, options.window.c_str());
     for (int l = 0; l < options.order; ++l) {
         for (int m = -l; m <= l; ++m) {
             const glm::dvec3& c = coefficients.coefficients[sh::coefficientIndex(l, m)];

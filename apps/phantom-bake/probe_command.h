@@ -14,6 +14,8 @@ struct ProbeCommandOptions {
     std::string window = "none";
     double sunThreshold = 0.0;  // 0: no sun extraction
     bool clampNonFinite = false;
+    std::string layout;      // empty: from the file
+    std::string convention;  // lat-long pixels; empty: from the file
     bool json = false;
 };
 

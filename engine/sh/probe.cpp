@@ -1,6 +1,7 @@
 #include "engine/sh/probe.h"
 
 #include "engine/sh/basis.h"
+#include "engine/sh/latlong_projection.h"
 
 #include <algorithm>
 #include <array>
@@ -13,18 +14,21 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// OpenEXR's pixels: centres on the poles and the seam, so the edge rows and columns are half cells.
+// Centred pixels: row y spans latitudes pi/2 - pi [y, y + 1] / H, column x a full 2 pi / W.
 void forEachLatLong(const Probe& probe, const std::function<void(uint32_t, uint32_t, const glm::dvec3&, double)>& visit) {
     const uint32_t w = probe.width, h = probe.height;
-    const double columnWidth = 2.0 * kPi / (w - 1);
-    const double rowHeight = kPi / (h - 1);
+    const bool centred = probe.latLongPixels == LatLongPixels::Centred;
+    const double columnWidth = 2.0 * kPi / (centred ? w : w - 1);
+    const double rowHeight = kPi / (centred ? h : h - 1);
     for (uint32_t y = 0; y < h; ++y) {
-        const double latitude = kPi / 2 - rowHeight * y;
+        const double latitude = kPi / 2 - rowHeight * (centred ? y + 0.5 : y);
         const double top = std::min(kPi / 2, latitude + rowHeight / 2);
         const double bottom = std::max(-kPi / 2, latitude - rowHeight / 2);
         const double band = std::sin(top) - std::sin(bottom);
         for (uint32_t x = 0; x < w; ++x) {
-            const double width = (x == 0 || x == w - 1) ? columnWidth / 2 : columnWidth;
-            visit(x, y, latLongDirection(x, y, w, h), width * band);
+            const double width = !centred && (x == 0 || x == w - 1) ? columnWidth / 2 : columnWidth;
+            visit(x, y, latLongDirection(x, y, w, h, probe.latLongPixels), width * band);
         }
     }
 }
@@ -138,9 +142,22 @@ void forEachCross(const Probe& probe, const std::function<void(uint32_t, uint32_
 
 }  // namespace
 
-glm::dvec3 latLongDirection(double x, double y, uint32_t width, uint32_t height) {
-    const double longitude = kPi - 2.0 * kPi * x / (width - 1);
-    const double latitude = kPi / 2 - kPi * y / (height - 1);
+const char* latLongPixelsName(LatLongPixels pixels) { return pixels == LatLongPixels::Centred ? "centred" : "openexr"; }
+
+const char* probeLayoutName(ProbeLayout layout) {
+    switch (layout) {
+        case ProbeLayout::LatLong: return "latlong";
+        case ProbeLayout::AngularMap: return "angular";
+        case ProbeLayout::CubeStrip: return "cube-strip";
+        case ProbeLayout::CubeCross: return "cube-cross";
+    }
+    return "?";
+}
+
+glm::dvec3 latLongDirection(double x, double y, uint32_t width, uint32_t height, LatLongPixels pixels) {
+    const bool centred = pixels == LatLongPixels::Centred;
+    const double longitude = centred ? kPi - 2.0 * kPi * (x + 0.5) / width : kPi - 2.0 * kPi * x / (width - 1);
+    const double latitude = centred ? kPi / 2 - kPi * (y + 0.5) / height : kPi / 2 - kPi * y / (height - 1);
     return {std::sin(longitude) * std::cos(latitude), std::sin(latitude), std::cos(longitude) * std::cos(latitude)};
 }
 
@@ -161,6 +178,10 @@ void forEachTexel(const Probe& probe,
 }
 
 ShRgb project(const Probe& probe, int bands) {
+    return probe.layout == ProbeLayout::LatLong ? projectLatLong(probe, bands) : projectTexels(probe, bands);
+}
+
+ShRgb projectTexels(const Probe& probe, int bands) {
     ShRgb sh;
     sh.bands = bands;
     sh.coefficients.assign(coefficientCount(bands), glm::dvec3(0.0));

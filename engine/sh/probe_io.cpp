@@ -1,5 +1,6 @@
 #include "engine/sh/probe_io.h"
 
+#include "engine/sh/probe_io_pfm.h"
 #include "engine/sh/probe_io_radiance.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -58,8 +59,10 @@ Probe readExr(const std::filesystem::path& path) {
         file.readPixels(window.min.y, window.max.y);
         if (Imf::hasEnvmap(file.header())) {
             probe.layout = Imf::envmap(file.header()) == Imf::ENVMAP_CUBE ? ProbeLayout::CubeStrip : ProbeLayout::LatLong;
+            probe.latLongPixels = LatLongPixels::OpenExr;
         } else {
             probe.layout = layoutFromShape(path, probe.width, probe.height);
+            probe.latLongPixels = LatLongPixels::Centred;
         }
         return probe;
     } catch (const ProbeError&) {
@@ -87,11 +90,50 @@ Probe readRadiance(const std::filesystem::path& path) {
     probe.width = static_cast<uint32_t>(width);
     probe.height = static_cast<uint32_t>(height);
     probe.layout = layoutFromShape(path, probe.width, probe.height);
+    probe.latLongPixels = LatLongPixels::Centred;
     probe.rgb.assign(data.get(), data.get() + 3 * static_cast<size_t>(width) * height);
     return probe;
 }
 
+// A layout given in place of the file's must fit its shape (forEachTexel's mappings need it).
+void overrideLayout(Probe& probe, const ProbeLoadOptions& options) {
+    const uint32_t w = probe.width, h = probe.height;
+    if (options.layout) {
+        const ProbeLayout layout = *options.layout;
+        const bool fits = layout == ProbeLayout::LatLong      ? w >= 2 && h >= 2
+                          : layout == ProbeLayout::AngularMap ? w == h
+                          : layout == ProbeLayout::CubeStrip  ? h == 6 * w
+                                                              : w % 4 == 0 && 3 * w == 4 * h;
+        if (!fits) {
+            throw ProbeError("probe '" + probe.source + "' is " + std::to_string(w) + "x" + std::to_string(h) +
+                             ", which cannot be layout " + probeLayoutName(layout));
+        }
+        probe.layout = layout;
+    }
+    if (options.latLongPixels) {
+        if (probe.layout != ProbeLayout::LatLong) {
+            throw ProbeError("probe '" + probe.source + "': a lat-long pixel convention was given for a " +
+                             probeLayoutName(probe.layout) + " probe");
+        }
+        probe.latLongPixels = *options.latLongPixels;
+    }
+}
+
 }  // namespace
+
+ProbeLayout parseProbeLayout(const std::string& name) {
+    for (ProbeLayout layout : {ProbeLayout::LatLong, ProbeLayout::AngularMap, ProbeLayout::CubeStrip, ProbeLayout::CubeCross}) {
+        if (name == probeLayoutName(layout)) return layout;
+    }
+    throw ProbeError("'" + name + "' is not a probe layout (latlong, angular, cube-strip or cube-cross)");
+}
+
+LatLongPixels parseLatLongPixels(const std::string& name) {
+    for (LatLongPixels pixels : {LatLongPixels::OpenExr, LatLongPixels::Centred}) {
+        if (name == latLongPixelsName(pixels)) return pixels;
+    }
+    throw ProbeError("'" + name + "' is not a lat-long pixel convention (openexr or centred)");
+}
 
 Probe loadProbe(const std::filesystem::path& path, const ProbeLoadOptions& options, ProbeLoadReport* report) {
     std::error_code error;
@@ -104,9 +146,14 @@ Probe loadProbe(const std::filesystem::path& path, const ProbeLoadOptions& optio
         probe = readExr(path);
     } else if (extension == ".hdr" || extension == ".pic") {
         probe = readRadiance(path);
+    } else if (extension == ".pfm") {
+        probe = readPfm(path);
+        probe.layout = layoutFromShape(path, probe.width, probe.height);
+        probe.latLongPixels = LatLongPixels::Centred;
     } else {
-        throw ProbeError("probe '" + path.string() + "': unknown format (expected .exr or .hdr)");
+        throw ProbeError("probe '" + path.string() + "': unknown format (expected .exr, .hdr or .pfm)");
     }
+    overrideLayout(probe, options);
     ProbeLoadReport local;
     static const char* kChannels[3] = {"r", "g", "b"};
     for (size_t i = 0; i < probe.rgb.size(); ++i) {
