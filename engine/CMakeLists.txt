@@ -42,6 +42,7 @@ if(NOT PHANTOM_CORE_ONLY)
     sh/latlong_projection.cpp
     sh/lighting_order.cpp
     sh/probe.cpp
+    sh/probe_blend.cpp
     sh/probe_io.cpp
     sh/probe_io_pfm.cpp
     sh/probe_io_radiance.cpp

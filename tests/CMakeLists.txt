@@ -52,6 +52,7 @@ add_executable(phantom_sh_tests
   sh/latlong_projection_test.cpp
   sh/lighting_order_test.cpp
   sh/probe_data_test.cpp
+  sh/probe_blend_test.cpp
   sh/projection_test.cpp
   sh/rotation_irradiance_test.cpp)
 target_link_libraries(phantom_sh_tests PRIVATE phantom_sh phantom_reference GTest::gtest_main)

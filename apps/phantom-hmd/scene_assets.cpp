@@ -1,6 +1,7 @@
 #include "apps/phantom-hmd/scene_assets.h"
 
 #include "engine/sh/lighting_order.h"
+#include "engine/sh/probe_blend.h"
 #include "engine/sh/probe_io.h"
 #include "engine/sh/rotation.h"
 #include "engine/track/demo_camera.h"
@@ -227,8 +228,6 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
         assets.phantoms.push_back(std::move(phantom));
     }
 
-    std::optional<sh::ShRgb> probeLighting;
-    glm::dmat3 worldFromProbe(1.0);
     int bakedBands = static_cast<int>(sh::kMaxBands);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const scene::ObjectDesc& o = scene.objects[i];
@@ -274,26 +273,35 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
         bakedBands = std::min(bakedBands, static_cast<int>(receiver.bake.header.order));
         assets.receivers.push_back(std::move(receiver));
     }
-    if (scene.probe) {
-        const sh::Probe probe = atField(scene, "probe.file", [&] {
+    // Each probe's SH in the world frame, at the place it was taken; a scene's single probe is
+    // everywhere. L_model(d) = L_world(R d) for world-from-model R: the blend at the model's origin
+    // turned by R^T.
+    std::vector<sh::PlacedSh> probes;
+    const std::vector<scene::ProbeDesc> probeDescs = scene.probe ? std::vector{*scene.probe} : scene.probes;
+    for (size_t i = 0; i < probeDescs.size(); ++i) {
+        const scene::ProbeDesc& desc = probeDescs[i];
+        const std::string field = scene.probe ? std::string("probe") : "probes[" + std::to_string(i) + "]";
+        const sh::Probe probe = atField(scene, field + ".file", [&] {
             sh::ProbeLoadOptions options;
-            options.clampNonFinite = scene.probe->clampNonFinite;
-            return sh::loadProbe(scene.probe->file, options);
+            options.clampNonFinite = desc.clampNonFinite;
+            if (!desc.layout.empty()) options.layout = sh::parseProbeLayout(desc.layout);
+            if (!desc.convention.empty()) options.latLongPixels = sh::parseLatLongPixels(desc.convention);
+            return sh::loadProbe(desc.file, options);
         });
-        probeLighting = sh::project(probe, bakedBands);
-        for (glm::dvec3& c : probeLighting->coefficients) c *= scene.probe->intensity;
-        worldFromProbe = rotationOf(scene.probe->pose.parentFromLocal());
+        sh::ShRgb lighting = sh::project(probe, bakedBands);
+        for (glm::dvec3& c : lighting.coefficients) c *= desc.intensity;
+        const glm::dmat4 worldFromProbe = scene.worldFromLocal(desc.pose);
+        probes.push_back({glm::dvec3(worldFromProbe[3]), sh::rotate(lighting, rotationOf(worldFromProbe))});
     }
+    const bool probeLighting = !probes.empty();
     assets.bakedBands = probeLighting ? bakedBands : 0;
-    // L_model(d) = L_probe(P^T R d) for world-from-model R and world-from-probe P: rotate by R^T P.
+    auto lightingAt = [&](const glm::dmat4& worldFromModel) {
+        return sh::rotate(sh::blendProbes(probes, glm::dvec3(worldFromModel[3])), glm::transpose(rotationOf(worldFromModel)));
+    };
     for (SceneObject& object : assets.objects) {
-        if (!object.bake) continue;
-        object.lighting = sh::rotate(*probeLighting, glm::transpose(rotationOf(object.worldFromModel)) * worldFromProbe);
+        if (object.bake) object.lighting = lightingAt(object.worldFromModel);
     }
-    for (SceneReceiver& receiver : assets.receivers) {
-        const glm::dmat3 r = rotationOf(assets.phantoms[receiver.phantom].worldFromModel);
-        receiver.lighting = sh::rotate(*probeLighting, glm::transpose(r) * worldFromProbe);
-    }
+    for (SceneReceiver& receiver : assets.receivers) receiver.lighting = lightingAt(assets.phantoms[receiver.phantom].worldFromModel);
     assets.bands = probeLighting ? chooseBands(scene, assets) : 0;
     loadLighting(scene, assets);
     return assets;

@@ -388,6 +388,26 @@ LightDesc readLight(Fields& f, const SceneDesc& scene, std::set<std::string>& na
     return light;
 }
 
+// `placed`: one of `probes`, which needs the position it was taken at.
+ProbeDesc readProbe(Fields& f, bool placed) {
+    ProbeDesc probe;
+    probe.file = f.existingFile("file");
+    if (placed && !f.has("position")) f.fail("position", "a probe in probes needs the position it was taken at");
+    probe.pose = readPlacement(f, false);
+    probe.clampNonFinite = f.boolean("clamp_non_finite", false);
+    probe.intensity = f.positiveAtMost("intensity", kMaxIntensity, 1.0);
+    probe.layout = f.string("layout", "");
+    if (!probe.layout.empty() && probe.layout != "latlong" && probe.layout != "angular" && probe.layout != "cube-strip" &&
+        probe.layout != "cube-cross") {
+        f.fail("layout", "'" + probe.layout + "' is not latlong, angular, cube-strip or cube-cross");
+    }
+    probe.convention = f.string("convention", "");
+    if (!probe.convention.empty() && probe.convention != "openexr" && probe.convention != "centred") {
+        f.fail("convention", "'" + probe.convention + "' is not openexr or centred");
+    }
+    return probe;
+}
+
 void readCompositing(Fields& f, CompositingDesc& compositing) {
     const std::string mode = f.string("mode", "brighten");
     if (mode == "brighten") {
@@ -460,14 +480,10 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
     });
     std::set<std::string> phantomNames, objectNames;
     f.eachObject("phantoms", [&](Fields& p) { scene.phantoms.push_back(readPhantom(p, scene, phantomNames)); });
-    f.object("probe", [&](Fields& p) {
-        ProbeDesc probe;
-        probe.file = p.existingFile("file");
-        probe.pose = readPlacement(p, false);
-        probe.clampNonFinite = p.boolean("clamp_non_finite", false);
-        probe.intensity = p.positiveAtMost("intensity", kMaxIntensity, 1.0);
-        scene.probe = probe;
-    });
+    f.object("probe", [&](Fields& p) { scene.probe = readProbe(p, false); });
+    f.eachObject("probes", [&](Fields& p) { scene.probes.push_back(readProbe(p, true)); });
+    if (scene.probe && !scene.probes.empty()) f.fail("probes", "give either probe or probes, not both");
+    if (f.has("probes") && scene.probes.empty()) f.fail("probes", "an empty list: give at least one probe");
     f.object("lighting", [&](Fields& l) {
         if (l.has("bands")) scene.lighting.bands = l.integer("bands", 1, 8);
         if (l.has("error_target")) {
@@ -517,11 +533,11 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
     }
 
     for (size_t i = 0; i < scene.objects.size(); ++i) {
-        if (!scene.objects[i].bake.empty() && !scene.probe) {
+        if (!scene.objects[i].bake.empty() && !scene.hasProbe()) {
             throw SceneError(file, "objects[" + std::to_string(i) + "].bake", "a bake is lit by a probe: add one");
         }
     }
-    if (!scene.receivers.empty() && !scene.probe) throw SceneError(file, "probe", "receivers need a probe: add one");
+    if (!scene.receivers.empty() && !scene.hasProbe()) throw SceneError(file, "probe", "receivers need a probe: add one");
     return scene;
 }
 

@@ -92,9 +92,11 @@ struct PhantomDesc {
 
 struct ProbeDesc {
     std::filesystem::path file;
-    Placement pose;  // world-from-probe rotation (position and scale unused)
+    Placement pose;  // world-from-probe rotation; the position is where it was taken (`probes` only)
     bool clampNonFinite = false;
     double intensity = 1.0;  // radiance scale (exposure of the probe against the camera)
+    std::string layout;      // instead of the file's (latlong, angular, cube-strip, cube-cross); empty: the file's
+    std::string convention;  // lat-long pixels instead of the file's (openexr, centred); empty: the file's
 };
 
 struct LightingDesc {
@@ -163,7 +165,8 @@ struct SceneDesc {
     TrackingDesc tracking;
     std::vector<MarkerDesc> markers;
     std::vector<PhantomDesc> phantoms;
-    std::optional<ProbeDesc> probe;
+    std::optional<ProbeDesc> probe;  // one probe for the whole scene, or
+    std::vector<ProbeDesc> probes;   // several, each at its position, blended per object (scene-format.md)
     LightingDesc lighting;
     std::vector<ObjectDesc> objects;
     std::vector<ReceiverDesc> receivers;
@@ -172,6 +175,7 @@ struct SceneDesc {
     ShadowsDesc shadows;
     std::vector<FireDesc> fires;
 
+    bool hasProbe() const { return probe || !probes.empty(); }
     const MarkerDesc* marker(int id) const;
     const PhantomDesc* phantom(const std::string& name) const;
     // world-from-local of a placement, through its marker's world pose when it has one.

@@ -80,6 +80,10 @@ BakedBunny bakedBunny(const std::string& name, const std::string& objectPlacemen
     return b;
 }
 
+std::string replacedName(std::string object, const std::string& name) {
+    return object.replace(object.find("\"bunny\""), 7, "\"" + name + "\"");
+}
+
 // The object's lighting in its own frame at d equals the probe's at P^T R d (R: world-from-model,
 // P: world-from-probe), checked by evaluating both SH expansions.
 TEST(SceneAssets, LightingReachesEachObjectInItsOwnFrame) {
@@ -95,6 +99,48 @@ TEST(SceneAssets, LightingReachesEachObjectInItsOwnFrame) {
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-6 * (1 + std::abs(want[c])));
     }
     EXPECT_EQ(assets.bands, 3);
+}
+
+// Two probes, Uffizi at the origin and Kerner 2 m along +x: a bunny at each probe gets that probe's
+// light, one halfway the mean of both (inverse-distance weights, probe_blend.h); coincident probes
+// light a bunny between them with their mean. The probes are projected here, independently.
+TEST(SceneAssets, EachObjectIsLitByTheProbesBlendedAtItsPosition) {
+    BakedBunny b = bakedBunny("two-probes", "", "");
+    const fs::path uffizi = kData / "hdr" / "probulator_uffizi.hdr", kerner = kData / "hdr" / "openexr_KernerEnvLatLong.exr";
+    const sh::ShRgb u = sh::project(sh::loadProbe(uffizi), 3), k = sh::project(sh::loadProbe(kerner), 3);
+    auto sceneWith = [&](double kernerX) {
+        std::string text = b.sceneText;
+        const size_t begin = text.find("\"probe\":"), end = text.find("\"objects\"");
+        text.replace(begin, end - begin,
+                     "\"probes\": [{\"file\": \"" + uffizi.string() + "\", \"position\": [0, 0, 0]}, {\"file\": \"" +
+                         kerner.string() + "\", \"position\": [" + std::to_string(kernerX) + ", 0, 0]}],\n      ");
+        const size_t object = text.find("{\"name\": \"bunny\"");
+        const std::string bunny = text.substr(object, text.find('}', object) - object);
+        text.replace(object, bunny.size() + 1,
+                     bunny + ", \"position\": [0, 0, 0]}, " + replacedName(bunny, "atKerner") + ", \"position\": [" +
+                         std::to_string(kernerX) + ", 0, 0]}, " + replacedName(bunny, "halfway") + ", \"position\": [" +
+                         std::to_string(kernerX / 2) + ", 0, 0]}");
+        return loadSceneAssets(scene::parseScene(text, b.dir / "scene.json"), {640, 480});
+    };
+    const SceneAssets apart = sceneWith(2.0);
+    ASSERT_EQ(apart.objects.size(), 3u);
+    const double l00 = u.coefficients[0].y;
+    for (size_t c = 0; c < u.coefficients.size(); ++c) {
+        for (int ch = 0; ch < 3; ++ch) {
+            EXPECT_NEAR(apart.objects[0].lighting.coefficients[c][ch], u.coefficients[c][ch], 1e-9 * l00);
+            EXPECT_NEAR(apart.objects[1].lighting.coefficients[c][ch], k.coefficients[c][ch], 1e-9 * l00);
+            const double mean = 0.5 * (u.coefficients[c][ch] + k.coefficients[c][ch]);
+            EXPECT_NEAR(apart.objects[2].lighting.coefficients[c][ch], mean, 1e-9 * l00);
+        }
+    }
+    const SceneAssets together = sceneWith(0.0);
+    for (const SceneObject& object : together.objects) {
+        for (size_t c = 0; c < u.coefficients.size(); ++c) {
+            for (int ch = 0; ch < 3; ++ch) {
+                EXPECT_NEAR(object.lighting.coefficients[c][ch], 0.5 * (u.coefficients[c][ch] + k.coefficients[c][ch]), 1e-9 * l00);
+            }
+        }
+    }
 }
 
 TEST(SceneAssets, BadOrdersAndBakesNameTheField) {

@@ -147,6 +147,37 @@ TEST(SceneFile, ErrorsNameTheFileAndTheField) {
                 "not both");
 }
 
+// `probes`: each at its position, with a layout or lat-long convention instead of the file's.
+std::string withProbes(const std::string& probes) {
+    std::string text = fullScene();
+    const size_t begin = text.find("\"probe\":"), end = text.find("\"lighting\"");
+    return text.replace(begin, end - begin, "\"probes\": [" + probes + "],\n  ");
+}
+
+TEST(SceneFile, SeveralProbesArePlacedAndTheirConventionsChecked) {
+    const std::string uffizi = "\"file\": \"" + kData.string() + "/hdr/probulator_uffizi.hdr\"";
+    const SceneDesc scene = parseScene(withProbes("{" + uffizi + ", \"position\": [0, 1, 0], \"convention\": \"openexr\"}, {" +
+                                                  uffizi + ", \"position\": [2, 1, 0], \"layout\": \"latlong\"}"),
+                                       "/tmp/probes.json");
+    EXPECT_FALSE(scene.probe);
+    EXPECT_TRUE(scene.hasProbe());
+    ASSERT_EQ(scene.probes.size(), 2u);
+    EXPECT_EQ(scene.probes[0].pose.position, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(scene.probes[0].convention, "openexr");
+    EXPECT_EQ(scene.probes[1].pose.position, glm::dvec3(2, 1, 0));
+    EXPECT_EQ(scene.probes[1].layout, "latlong");
+    EXPECT_TRUE(scene.probes[1].convention.empty());
+    expectError(withProbes("{" + uffizi + "}"), "probes[0].position", "position it was taken at");
+    expectError(withProbes("{" + uffizi + ", \"position\": [0, 0, 0], \"convention\": \"center\"}"), "probes[0].convention",
+                "openexr or centred");
+    expectError(withProbes("{" + uffizi + ", \"position\": [0, 0, 0], \"layout\": \"cube\"}"), "probes[0].layout",
+                "cube-strip");
+    expectError(withProbes(""), "probes", "at least one");
+    std::string both = fullScene();
+    both.insert(both.find("\"lighting\""), "\"probes\": [{" + uffizi + ", \"position\": [0, 0, 0]}],\n  ");
+    expectError(both, "probes", "not both");
+}
+
 TEST(SceneFile, ObjectsNeedAProbeAndCalibrationsAreChecked) {
     const std::string full = fullScene();
     const size_t probeStart = full.find("\"probe\"");
