@@ -2,8 +2,11 @@
 // rtcOccluded1 loop over the same rays (the single-ray limit) and against the same rays traced as
 // packets, measured back to back in each iteration so that the ratios hold on a shared machine; for
 // the bunny of tests/data and any mesh given as `--bake-mesh PATH`, 1 and 2 threads, 1024 samples (the
-// bunny also 256 and 4096); projection of a 1024x512 probe on the CPU (double) and on the local
-// Vulkan device (lavapipe here).
+// bunny also 256 and 4096); projection of a 1024x512 probe on one CPU core (the separable float
+// path of engine/sh/latlong_projection.h and the per-texel double path it replaced) and on the local
+// Vulkan device (lavapipe here), each against google/spherical-harmonics' 132 ms on the same probe
+// (the figure issue 13 gives) and against the memory-bandwidth bound: the probe's bytes read once
+// (as fast as this machine sums them, BM_ReadProbeBytes) over the time taken.
 #include "engine/bake/parallel_for.h"
 #include "engine/bake/ray_scene.h"
 #include "engine/bake/transfer_bake.h"
@@ -135,10 +138,56 @@ const sh::Probe& kerner() {
     return probe;
 }
 
+constexpr double kGoogleShMs = 132.0;  // google/spherical-harmonics on this probe (issue 13)
+
+double probeBytes() { return static_cast<double>(kerner().rgb.size() * sizeof(float)); }
+
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Mean CPU milliseconds of this thread per iteration of `run` (one core's work, whatever share of
+// the shared machine the bench got), with the peer's and the bandwidth counters.
+template <typename F>
+void timeProjection(benchmark::State& state, F&& run) {
+    double seconds = 0;
+    for (auto _ : state) {
+        const double start = threadCpuSeconds();
+        benchmark::DoNotOptimize(run());
+        seconds += threadCpuSeconds() - start;
+    }
+    const double ms = 1e3 * seconds / static_cast<double>(state.iterations());
+    state.counters["ms"] = ms;
+    state.counters["x_google_sh"] = kGoogleShMs / ms;
+    state.counters["read_GBps"] = probeBytes() / (ms * 1e6);
+}
+
 void BM_ProjectProbeCpu(benchmark::State& state) {
-    for (auto _ : state) benchmark::DoNotOptimize(sh::project(kerner(), static_cast<int>(state.range(0))));
+    timeProjection(state, [&] { return sh::project(kerner(), static_cast<int>(state.range(0))); });
 }
 BENCHMARK(BM_ProjectProbeCpu)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond);
+
+void BM_ProjectProbeCpuPerTexelDouble(benchmark::State& state) {
+    timeProjection(state, [&] { return sh::projectTexels(kerner(), static_cast<int>(state.range(0))); });
+}
+BENCHMARK(BM_ProjectProbeCpuPerTexelDouble)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// The bandwidth bound: the probe's floats summed once (8 float lanes), nothing else.
+void BM_ReadProbeBytes(benchmark::State& state) {
+    const std::vector<float>& rgb = kerner().rgb;
+    timeProjection(state, [&] {
+        float lanes[8] = {};
+        for (size_t i = 0; i + 8 <= rgb.size(); i += 8) {
+            for (size_t k = 0; k < 8; ++k) lanes[k] += rgb[i + k];
+        }
+        float sum = 0;
+        for (float v : lanes) sum += v;
+        return sum;
+    });
+}
+BENCHMARK(BM_ReadProbeBytes)->Unit(benchmark::kMillisecond);
 
 // One projection per frame (the probe changes every frame), timed on the GPU by timestamps.
 void BM_ProjectProbeGpu(benchmark::State& state) {
@@ -161,7 +210,8 @@ void BM_ProjectProbeGpu(benchmark::State& state) {
     outputImport.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
     const auto probeRef = graph.importImage("probe", {VK_FORMAT_R32G32B32A32_SFLOAT, probe.width, probe.height, 1, false}, probeImport);
     const auto outputRef = graph.importBuffer("coefficients", output.size(), outputImport);
-    graph.markOutput(projection.add(graph, probeRef, outputRef, probe.width, probe.height, static_cast<uint32_t>(state.range(0))));
+    graph.markOutput(projection.add(graph, probeRef, outputRef, probe.width, probe.height, static_cast<uint32_t>(state.range(0)),
+                                    passes::ShProjectionPass::Pixels::OpenExr));
     graph::Executor executor(context, 2);
     executor.setGraph(graph.take());
     double gpuMs = 0;
@@ -172,6 +222,7 @@ void BM_ProjectProbeGpu(benchmark::State& state) {
             ++timed;
         }
     };
+    const double processStart = processCpuSeconds();
     for (auto _ : state) {
         projection.probeChanged();
         executor.beginFrame();
@@ -182,7 +233,13 @@ void BM_ProjectProbeGpu(benchmark::State& state) {
     }
     executor.finish();
     collect();
-    state.counters["gpu_ms"] = timed ? gpuMs / static_cast<double>(timed) : 0.0;
+    const double ms = timed ? gpuMs / static_cast<double>(timed) : 0.0;
+    state.counters["gpu_ms"] = ms;
+    // On lavapipe the device is this process's threads: their CPU time per projection is the work,
+    // whatever share of the machine they got (the timestamps measure wall time).
+    state.counters["process_cpu_ms"] = 1e3 * (processCpuSeconds() - processStart) / static_cast<double>(state.iterations());
+    state.counters["x_google_sh"] = ms > 0 ? kGoogleShMs / ms : 0.0;
+    state.counters["read_GBps"] = ms > 0 ? static_cast<double>(rgba.size() * sizeof(float)) / (ms * 1e6) : 0.0;
 }
 BENCHMARK(BM_ProjectProbeGpu)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -10,13 +10,11 @@ using namespace phantom::graph;
 
 namespace {
 
-constexpr uint32_t kTexelsPerGroup = 4096;
+constexpr uint32_t kMaxTerms = 2 * ShProjectionPass::kMaxBands - 1;  // column sums per row
+constexpr uint32_t kRowsPerGroup = 64;  // an invocation per row
 
-struct PartialPush {
-    uint32_t width, height, bands, texelsPerGroup;
-};
-struct ReducePush {
-    uint32_t groups, bands;
+struct Push {
+    uint32_t width, height, bands, centred;
 };
 
 }  // namespace
@@ -26,26 +24,25 @@ ShProjectionPass::ShProjectionPass(const vk::Context& context, uint32_t framesIn
       partialLayout_(context,
                      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
                       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
-                     sizeof(PartialPush), VK_SHADER_STAGE_COMPUTE_BIT, "sh_project_partial.layout"),
+                     sizeof(Push), VK_SHADER_STAGE_COMPUTE_BIT, "sh_project_partial.layout"),
       partial_(context, partialLayout_, "sh_project_partial.comp", "sh_project_partial"),
       reduceLayout_(context,
                     {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
-                    sizeof(ReducePush), VK_SHADER_STAGE_COMPUTE_BIT, "sh_project_reduce.layout"),
+                    sizeof(Push), VK_SHADER_STAGE_COMPUTE_BIT, "sh_project_reduce.layout"),
       reduce_(context, reduceLayout_, "sh_project_reduce.comp", "sh_project_reduce"),
       slotVersion_(framesInFlight, 0) {}
 
 ResourceRef ShProjectionPass::add(GraphBuilder& graph, ResourceRef probe, ResourceRef coefficients, uint32_t width,
-                                  uint32_t height, uint32_t bands) {
+                                  uint32_t height, uint32_t bands, Pixels pixels) {
     if (bands < 1 || bands > kMaxBands) throw std::invalid_argument("GPU SH projection supports 1..8 bands");
     if (width < 2 || height < 2) throw std::invalid_argument("GPU SH projection needs a probe of at least 2x2");
-    const uint32_t groups = (width * height + kTexelsPerGroup - 1) / kTexelsPerGroup;
+    const Push push{width, height, bands, pixels == Pixels::Centred ? 1u : 0u};
     ResourceRef partials;
     graph.addPass("sh_project_partial", QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(probe, Access::SampledCompute);
-        partials = pass.write(pass.createBuffer("sh_partials", VkDeviceSize{groups} * kMaxBands * kMaxBands * 16),
-                              Access::StorageWriteCompute);
-        return [this, probe = probe.id, target = partials.id, width, height, bands, groups](PassContext& ctx) {
+        partials = pass.write(pass.createBuffer("sh_rows", VkDeviceSize{height} * kMaxTerms * 16), Access::StorageWriteCompute);
+        return [this, probe = probe.id, target = partials.id, push](PassContext& ctx) {
             projectingThisFrame_ = slotVersion_.at(ctx.slot) != probeVersion_;
             if (!projectingThisFrame_) return;
             slotVersion_[ctx.slot] = probeVersion_;
@@ -56,22 +53,20 @@ ResourceRef ShProjectionPass::add(GraphBuilder& graph, ResourceRef probe, Resour
                        sampler_.handle())
                 .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(target))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, partialLayout_);
-            const PartialPush push{width, height, bands, kTexelsPerGroup};
             vkCmdPushConstants(ctx.cmd, partialLayout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-            vkCmdDispatch(ctx.cmd, groups, 1, 1);
+            vkCmdDispatch(ctx.cmd, (push.height + kRowsPerGroup - 1) / kRowsPerGroup, 1, 1);
         };
     });
     graph.addPass("sh_project_reduce", QueueClass::Compute, true, [&](PassBuilder& pass) {
         pass.read(partials, Access::StorageReadCompute);
         coefficients = pass.write(coefficients, Access::StorageWriteCompute);
-        return [this, source = partials.id, target = coefficients.id, bands, groups](PassContext& ctx) {
+        return [this, source = partials.id, target = coefficients.id, push](PassContext& ctx) {
             if (!projectingThisFrame_) return;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reduce_.handle());
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(source))
                 .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(target))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reduceLayout_);
-            const ReducePush push{groups, bands};
             vkCmdPushConstants(ctx.cmd, reduceLayout_.handle(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
             vkCmdDispatch(ctx.cmd, 1, 1, 1);
         };

@@ -1,9 +1,11 @@
 // Live light probes: a lat-long probe image projected onto SH on the async-compute lane, in two
-// passes (per-workgroup partial sums, then their sum); engine/sh's CPU projection is the
-// reference. A probe that did not change is not projected again: each frame slot's coefficient
-// buffer remembers the probe version it holds, and both passes record nothing while it is current.
-//   sh_project_partial  reads: the probe (sampled in compute)      writes: sh_partials (transient)
-//   sh_project_reduce   reads: sh_partials                         writes: the coefficients (import,
+// passes separating rows from columns as engine/sh/latlong_projection.h does (a workgroup per row
+// reduces it to 2 bands - 1 column sums; one workgroup weighs the rows and turns the result into
+// the probe frame); engine/sh's CPU projection is the reference. A probe that did not change is
+// not projected again: each frame slot's coefficient buffer remembers the probe version it holds,
+// and both passes record nothing while it is current.
+//   sh_project_partial  reads: the probe (sampled in compute)      writes: sh_rows (transient)
+//   sh_project_reduce   reads: sh_rows                             writes: the coefficients (import,
 //                                                                  vec4 per coefficient)
 #pragma once
 
@@ -19,10 +21,12 @@ namespace phantom::passes {
 class ShProjectionPass {
 public:
     static constexpr uint32_t kMaxBands = 8;
+    // Where the lat-long pixels sit (engine/sh/probe.h's LatLongPixels; docs/sh-conventions.md).
+    enum class Pixels { OpenExr, Centred };
 
     ShProjectionPass(const vk::Context& context, uint32_t framesInFlight);
     graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef probe, graph::ResourceRef coefficients,
-                           uint32_t width, uint32_t height, uint32_t bands);
+                           uint32_t width, uint32_t height, uint32_t bands, Pixels pixels);
     // Call when the probe image's content changed (before the frame that uses it).
     void probeChanged() { ++probeVersion_; }
     // How many projections were recorded: one per slot per probe version at most.

@@ -1,7 +1,8 @@
 // Live-probe projection on the GPU against the CPU projection (double, engine/sh) of the same
-// real probe, and the change rule: over five frames with two in flight and one probe change,
-// exactly three projections are recorded (each slot once for the first version, then the slot of
-// the frame after the change), and every slot's coefficients match the CPU.
+// real probes, one in each lat-long convention (Kerner: OpenEXR's, 4 bands; Uffizi: centred, 8
+// bands), and the change rule: over five frames with two in flight and one probe change, exactly
+// three projections are recorded (each slot once for the first version, then the slot of the frame
+// after the change), and every slot's coefficients match the CPU.
 #include "apps/phantom-conformance/cases.h"
 #include "engine/sh/probe_io.h"
 #include "engine/vk/one_shot.h"
@@ -13,10 +14,18 @@ namespace phantom::conformance {
 
 using namespace phantom::graph;
 
-CaseResult runShProjectionGpuMatchesCpu(vk::Context& context) {
-    const int bands = 4;
-    const sh::Probe probe = sh::loadProbe(caseDataDirectory() / "hdr" / "openexr_KernerEnvLatLong.exr");
-    const sh::ShRgb reference = sh::project(probe, bands);
+namespace {
+
+struct Projected {
+    double error = 0;  // largest difference relative to L00
+    uint64_t projections = 0;
+};
+
+Projected projectOnGpu(vk::Context& context, const std::string& file, int bands) {
+    const sh::Probe probe = sh::loadProbe(caseDataDirectory() / "hdr" / file);
+    const sh::ShRgb reference = sh::projectTexels(probe, bands);
+    const auto pixels = probe.latLongPixels == sh::LatLongPixels::Centred ? passes::ShProjectionPass::Pixels::Centred
+                                                                         : passes::ShProjectionPass::Pixels::OpenExr;
     std::vector<float> rgba(size_t{probe.width} * probe.height * 4);
     for (size_t i = 0; i < size_t{probe.width} * probe.height; ++i) {
         std::copy_n(&probe.rgb[3 * i], 3, &rgba[4 * i]);
@@ -46,7 +55,7 @@ CaseResult runShProjectionGpuMatchesCpu(vk::Context& context) {
     const ResourceRef probeRef =
         graph.importImage("probe", {VK_FORMAT_R32G32B32A32_SFLOAT, probe.width, probe.height, 1, false}, probeImport);
     const ResourceRef coefficientRef = graph.importBuffer("coefficients", bytes, coefficientImport);
-    graph.markOutput(projection.add(graph, probeRef, coefficientRef, probe.width, probe.height, bands));
+    graph.markOutput(projection.add(graph, probeRef, coefficientRef, probe.width, probe.height, static_cast<uint32_t>(bands), pixels));
 
     Executor executor(context, 2);
     executor.setGraph(graph.take());
@@ -67,13 +76,21 @@ CaseResult runShProjectionGpuMatchesCpu(vk::Context& context) {
             for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(values[4 * c + k] - reference.coefficients[c][k]) / l00);
         }
     }
+    return {worst, projection.projections()};
+}
+
+}  // namespace
+
+CaseResult runShProjectionGpuMatchesCpu(vk::Context& context) {
+    const Projected kerner = projectOnGpu(context, "openexr_KernerEnvLatLong.exr", 4);
+    const Projected uffizi = projectOnGpu(context, "probulator_uffizi.hdr", 8);
     CaseResult result;
-    result.error = worst;
+    result.error = std::max(kerner.error, uffizi.error);
     result.tolerance = 1e-4;
-    result.passed = worst <= result.tolerance && projection.projections() == 3;
-    result.detail = std::to_string(probe.width) + "x" + std::to_string(probe.height) + " probe, " + std::to_string(bands) +
-                    " bands, error relative to L00; " + std::to_string(projection.projections()) +
-                    " projections in 5 frames (3 expected)";
+    result.passed = result.error <= result.tolerance && kerner.projections == 3 && uffizi.projections == 3;
+    result.detail = "Kerner 1024x512 (openexr) 4 bands: " + std::to_string(kerner.error) + ", Uffizi 256x128 (centred) 8 bands: " +
+                    std::to_string(uffizi.error) + " of L00; projections in 5 frames " + std::to_string(kerner.projections) +
+                    " and " + std::to_string(uffizi.projections) + " (3 expected)";
     return result;
 }
 

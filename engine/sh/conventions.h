@@ -10,9 +10,11 @@
 //    "order N" means N bands, N * N coefficients.
 //  - Directions are in the probe's frame, which is OpenEXR's environment-map frame (ImfEnvmap.h):
 //    +y up; latitude 0, longitude 0 is +z; latitude 0, longitude +pi/2 is +x.
-//  - Lat-long pixels (OpenEXR's mapping): column x of W has longitude pi - 2 pi x / (W - 1), row y
-//    of H has latitude pi/2 - pi y / (H - 1); the first and last rows sit on the poles and the first
-//    and last columns on the same meridian, so those cells are half cells.
+//  - Lat-long pixels, per file (probe.h's LatLongPixels): OpenEXR's mapping, for files with an
+//    envmap attribute: column x of W has longitude pi - 2 pi x / (W - 1), row y of H has latitude
+//    pi/2 - pi y / (H - 1); the first and last rows sit on the poles and the first and last columns
+//    on the same meridian, so those cells are half cells. Centred, for everything else: column x
+//    at pi - 2 pi (x + 0.5) / W, row y at pi/2 - pi (y + 0.5) / H, every cell whole.
 #pragma once
 
 #include <cstddef>
