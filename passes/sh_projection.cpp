@@ -11,7 +11,7 @@ using namespace phantom::graph;
 namespace {
 
 constexpr uint32_t kMaxTerms = 2 * ShProjectionPass::kMaxBands - 1;  // column sums per row
-constexpr uint32_t kRowsPerGroup = 64;  // an invocation per row
+constexpr uint32_t kRowsPerGroup = 8;  // 8 invocations per row (sh_project_partial.comp)
 
 struct Push {
     uint32_t width, height, bands, centred;

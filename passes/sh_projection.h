@@ -1,6 +1,6 @@
 // Live light probes: a lat-long probe image projected onto SH on the async-compute lane, in two
-// passes separating rows from columns as engine/sh/latlong_projection.h does (a workgroup per row
-// reduces it to 2 bands - 1 column sums; one workgroup weighs the rows and turns the result into
+// passes separating rows from columns as engine/sh/latlong_projection.h does (each row reduced to
+// 2 bands - 1 column sums by 8 invocations; one workgroup weighs the rows and turns the result into
 // the probe frame); engine/sh's CPU projection is the reference. A probe that did not change is
 // not projected again: each frame slot's coefficient buffer remembers the probe version it holds,
 // and both passes record nothing while it is current.

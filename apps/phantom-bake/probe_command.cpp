@@ -18,7 +18,7 @@ nlohmann::json conventions(const sh::Probe& probe) {
     const nlohmann::json pixels =
         probe.layout == sh::ProbeLayout::LatLong ? nlohmann::json(sh::latLongPixelsName(probe.latLongPixels)) : nlohmann::json();
     return {{"latlong_pixels", pixels},
-            {{"basis", "real spherical harmonics, orthonormal on the unit sphere"},
+            {"basis", "real spherical harmonics, orthonormal on the unit sphere"},
             {"condon_shortley_phase", false},
             {"polar_axis", "+z"},
             {"azimuth", "atan2(y, x), from +x towards +y; m<0 uses sin(|m| phi), m>0 cos(m phi)"},

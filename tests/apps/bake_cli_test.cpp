@@ -29,6 +29,34 @@ TEST(PhantomBakeProbe, JsonHasOrderCoefficientsAndConventions) {
     EXPECT_GT(json["coefficients"][0][1].get<double>(), 0.0);
 }
 
+TEST(PhantomBakeProbe, JsonSaysWhichLatLongConventionWasUsed) {
+    const auto dir = freshDirectory("bake-convention");
+    const std::string uffizi = "probe '" PHANTOM_TEST_DATA "/hdr/probulator_uffizi.hdr' --json";
+    auto run = runProgram(PHANTOM_BAKE_PATH, uffizi, dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json centred = nlohmann::json::parse(run.output);
+    EXPECT_EQ(centred["layout"], "latlong");
+    EXPECT_EQ(centred["conventions"]["latlong_pixels"], "centred");
+    run = runProgram(PHANTOM_BAKE_PATH, uffizi + " --convention openexr", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const nlohmann::json openexr = nlohmann::json::parse(run.output);
+    EXPECT_EQ(openexr["conventions"]["latlong_pixels"], "openexr");
+    // Half a pixel and the edge cells change L00 of this 256x128 probe by a few percent.
+    const double a = centred["coefficients"][0][1].get<double>(), b = openexr["coefficients"][0][1].get<double>();
+    EXPECT_GT(std::abs(a - b), 0.01 * a);
+    run = runProgram(PHANTOM_BAKE_PATH, "probe '" PHANTOM_TEST_DATA "/hdr/openexr_KernerEnvLatLong.exr' --json", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(nlohmann::json::parse(run.output)["conventions"]["latlong_pixels"], "openexr");
+    run = runProgram(PHANTOM_BAKE_PATH, "probe '" PHANTOM_TEST_DATA "/hdr/openexr_KernerEnvCube.exr' --json", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_TRUE(nlohmann::json::parse(run.output)["conventions"]["latlong_pixels"].is_null());
+    run = runProgram(PHANTOM_BAKE_PATH, "probe '" PHANTOM_TEST_DATA "/hdr/openexr_KernerEnvCube.exr' --convention centred", dir);
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("openexr_KernerEnvCube.exr"), std::string::npos) << run.output;
+    EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, uffizi + " --convention center", dir).exitCode, 2);
+    EXPECT_EQ(runProgram(PHANTOM_BAKE_PATH, uffizi + " --layout cube-strip", dir).exitCode, 1);
+}
+
 TEST(PhantomBakeProbe, AConstantProbeGivesTwoRootPi) {
     const auto dir = freshDirectory("bake-constant");
     {
