@@ -86,8 +86,11 @@ GraphDecl layeredGraph(uint32_t count) {
 void compileBench(benchmark::State& state, const GraphDecl& graph) {
     const DeviceDesc device = graph::testing::fakeDiscrete();
     VkDeviceSize heapBytes = 0, unaliasedBytes = 0;
+    // As the executor recompiles: one workspace and one schedule, reused by every compile.
+    CompileWorkspace workspace;
+    CompiledGraph compiled;
     for (auto _ : state) {
-        CompiledGraph compiled = compile(graph, device);
+        compile(graph, device, workspace, compiled);
         benchmark::DoNotOptimize(compiled.passes.data());
         heapBytes = 0;
         for (const Heap& heap : compiled.heaps) heapBytes += heap.size;
@@ -104,6 +107,20 @@ void BM_Compile(benchmark::State& state) {
     compileBench(state, chainGraph(static_cast<uint32_t>(state.range(0)), false));
 }
 BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// compile() with nothing kept from one compile to the next: every scratch vector and the schedule
+// allocated and freed each time (the cost a workspace removes).
+void BM_CompileFresh(benchmark::State& state) {
+    const GraphDecl graph = chainGraph(static_cast<uint32_t>(state.range(0)), false);
+    const DeviceDesc device = graph::testing::fakeDiscrete();
+    for (auto _ : state) {
+        CompiledGraph compiled = compile(graph, device);
+        benchmark::DoNotOptimize(compiled.passes.data());
+    }
+    state.counters["time_per_pass"] = benchmark::Counter(
+        static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CompileFresh)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 void BM_CompileLayered(benchmark::State& state) {
     compileBench(state, layeredGraph(static_cast<uint32_t>(state.range(0))));

@@ -12,6 +12,13 @@ target_include_directories(phantom_graph_tests PRIVATE ${PROJECT_SOURCE_DIR})
 include(GoogleTest)
 gtest_discover_tests(phantom_graph_tests DISCOVERY_TIMEOUT 60)
 
+# A second compile in the same workspace allocates nothing: its own binary, since it replaces the
+# global operator new to count allocations.
+add_executable(phantom_graph_alloc_tests graph/compile_workspace_test.cpp graph/fake_devices.cpp)
+target_link_libraries(phantom_graph_alloc_tests PRIVATE phantom_graph GTest::gtest_main)
+target_include_directories(phantom_graph_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(phantom_graph_alloc_tests DISCOVERY_TIMEOUT 60)
+
 # The graph compiler must not depend on a Vulkan driver: its test binary links no libvulkan.
 add_test(NAME graph_tests_need_no_vulkan_library
   COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:phantom_graph_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_vulkan_link.cmake)

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <functional>
 #include <map>
-#include <queue>
 #include <memory_resource>
 #include <optional>
 #include <span>
@@ -100,23 +99,39 @@ struct Visible {
     uint32_t onlyInBatch = 0;  // 0: valid for every later pass of the lane
 };
 
-// The lists live in the compiler's arena: most hold one or two records, and allocating each from
-// the heap cost more than the hazard walk itself.
+// The lists live in the workspace's pool: most hold one or two records, and allocating each from
+// the heap cost more than the hazard walk itself. A state outlives its compile, so a later compile
+// reuses the lists' storage.
 struct HazardState {
-    explicit HazardState(std::pmr::memory_resource* arena) : writes(arena), reads(arena) {}
+    explicit HazardState(std::pmr::memory_resource* pool) : writes(pool), reads(pool) {}
+    void reset() {
+        layout = VK_IMAGE_LAYOUT_UNDEFINED;
+        writes.clear();
+        reads.clear();
+        visible = {};
+    }
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     std::pmr::vector<AccessRecord> writes;
     std::pmr::vector<AccessRecord> reads;
     std::array<Visible, kLaneCount> visible{};
 };
 
+// Element i of a list refilled on every compile, i at most its size. Elements left from an earlier
+// compile are reused as they are, with the storage of their own strings and vectors: the caller
+// sets every field.
+template <typename T, typename... Args>
+T& refill(std::vector<T>& list, size_t i, Args&&... args) {
+    if (i == list.size()) list.emplace_back(std::forward<Args>(args)...);
+    return list[i];
+}
+
 // The first name (in declaration order) that repeats one declared before it, if any. An open-
 // addressing table of indices: one allocation for the whole check instead of one per name.
 template <typename Decl>
-std::optional<std::string> firstRepeatedName(const std::vector<Decl>& decls) {
+std::optional<std::string> firstRepeatedName(const std::vector<Decl>& decls, std::vector<uint32_t>& table) {
     size_t slots = 16;
     while (slots < 2 * decls.size()) slots *= 2;
-    std::vector<uint32_t> table(slots, ~0u);
+    table.assign(slots, ~0u);
     const std::hash<std::string_view> hash;
     for (uint32_t i = 0; i < decls.size(); ++i) {
         for (size_t slot = hash(decls[i].name) & (slots - 1);; slot = (slot + 1) & (slots - 1)) {
@@ -169,14 +184,56 @@ struct Successors {
     std::span<const uint32_t> of(uint32_t p) const { return {to.data() + begin[p], begin[p + 1] - begin[p]}; }
 };
 
+struct Reach {
+    VkDeviceSize lowest;  // over this entry and every one before it in the heap's list
+    VkDeviceSize highest;
+};
+
+}  // namespace
+
+struct CompileWorkspace::Scratch {
+    std::vector<uint32_t> nameTable;
+    std::vector<MergedUse> mergedStore;
+    std::vector<uint32_t> mergedBegin;
+    std::vector<uint32_t> versions;
+    std::vector<uint32_t> producerBegin;
+    std::vector<uint32_t> producers;
+    std::vector<bool> needed;
+    std::vector<uint32_t> stack;
+    std::vector<std::pair<uint32_t, uint32_t>> edges;
+    Successors successors;
+    std::vector<uint32_t> indegree;
+    std::vector<uint32_t> ready;
+    std::vector<std::vector<uint32_t>> families;  // the first resources.size() are in use
+    std::vector<PlacementRequest> requests;
+    std::vector<uint32_t> placedResource;
+    MemoryPlanScratch planScratch;
+    MemoryPlan plan;
+    std::vector<std::vector<size_t>> byEnd;  // the first heaps.size() are in use
+    std::vector<std::vector<Reach>> reach;
+    std::vector<size_t> kept;
+    std::pmr::unsynchronized_pool_resource pool;
+    std::vector<HazardState> states;  // the first resources.size() are in use
+};
+
+CompileWorkspace::CompileWorkspace() : scratch_(std::make_unique<Scratch>()) {}
+CompileWorkspace::~CompileWorkspace() = default;
+
+namespace {
+
 class Compiler {
 public:
-    Compiler(const GraphDecl& graph, const DeviceDesc& device) : graph_(graph), device_(device) {}
+    using Scratch = CompileWorkspace::Scratch;
+    Compiler(const GraphDecl& graph, const DeviceDesc& device, Scratch& scratch, CompiledGraph& out)
+        : graph_(graph), device_(device), out_(out), s_(scratch), mergedStore_(scratch.mergedStore),
+          mergedBegin_(scratch.mergedBegin), versions_(scratch.versions), producerBegin_(scratch.producerBegin),
+          producers_(scratch.producers), needed_(scratch.needed), states_(scratch.states) {}
 
-    CompiledGraph run() {
+    void run() {
         out_.deviceName = device_.name;
         out_.viewCount = graph_.viewCount;
         out_.lanes = assignLanes(device_);
+        out_.unaliasedBytes = 0;
         checkDeclarations();
         mergeUses();
         linkVersions();
@@ -186,7 +243,6 @@ public:
         describeResources();
         placeTransients();
         synchronize();
-        return std::move(out_);
     }
 
 private:
@@ -204,7 +260,7 @@ private:
             fail("the graph has " + std::to_string(graph_.viewCount) + " views but device '" +
                  device_.name + "' supports " + std::to_string(device_.maxMultiviewViewCount));
         }
-        if (auto twice = firstRepeatedName(graph_.resources)) fail("two resources are named '" + *twice + "'");
+        if (auto twice = firstRepeatedName(graph_.resources, s_.nameTable)) fail("two resources are named '" + *twice + "'");
         for (const ResourceDecl& decl : graph_.resources) {
             if (decl.kind == ResourceKind::Image) {
                 const ImageDesc& image = decl.image;
@@ -223,7 +279,7 @@ private:
                 fail("'" + decl.name + "' is marked as output but is transient: outputs are imported");
             }
         }
-        if (auto twice = firstRepeatedName(graph_.passes)) fail("two passes are named '" + *twice + "'");
+        if (auto twice = firstRepeatedName(graph_.passes, s_.nameTable)) fail("two passes are named '" + *twice + "'");
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
             for (const ResourceUse& use : pass(p).uses) {
                 if (use.resource >= graph_.resources.size()) {
@@ -272,6 +328,7 @@ private:
     void mergeUses() {
         size_t useCount = 0;
         for (const PassDecl& decl : graph_.passes) useCount += decl.uses.size();
+        mergedStore_.clear();
         mergedStore_.reserve(useCount);
         mergedBegin_.assign(1, 0);
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
@@ -356,7 +413,8 @@ private:
 
     void cull() {
         needed_.assign(graph_.passes.size(), false);
-        std::vector<uint32_t> stack;
+        std::vector<uint32_t>& stack = s_.stack;
+        stack.clear();
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
             if (pass(p).sideEffect) stack.push_back(p);
         }
@@ -378,16 +436,19 @@ private:
                 stack.push_back(producerOf(use.resource, use.version));
             }
         }
+        size_t culled = 0;
         for (uint32_t p = 0; p < graph_.passes.size(); ++p) {
-            if (!needed_[p]) out_.culled.push_back(pass(p).name);
+            if (!needed_[p]) refill(out_.culled, culled++) = pass(p).name;
         }
+        out_.culled.resize(culled);
     }
 
     // Data flow (producer before user) and anti-dependence (every user of a version before the
     // pass that overwrites it), then Kahn's algorithm, lowest declaration index first.
     void order() {
         const uint32_t n = static_cast<uint32_t>(graph_.passes.size());
-        std::vector<std::pair<uint32_t, uint32_t>> edges;
+        std::vector<std::pair<uint32_t, uint32_t>>& edges = s_.edges;
+        edges.clear();
         auto edge = [&](uint32_t from, uint32_t to) {
             if (from == kNoPass || to == kNoPass || from == to || !needed_[from] || !needed_[to]) return;
             edges.emplace_back(from, to);
@@ -401,31 +462,47 @@ private:
         }
         std::sort(edges.begin(), edges.end());
         edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-        Successors successors;
+        Successors& successors = s_.successors;
         successors.begin.assign(n + 1, 0);
+        successors.to.clear();
         successors.to.reserve(edges.size());
-        std::vector<uint32_t> indegree(n, 0);
+        std::vector<uint32_t>& indegree = s_.indegree;
+        indegree.assign(n, 0);
         for (const auto& [from, to] : edges) {
             ++successors.begin[from + 1];
             successors.to.push_back(to);
             ++indegree[to];
         }
         for (uint32_t p = 0; p < n; ++p) successors.begin[p + 1] += successors.begin[p];
-        std::priority_queue<uint32_t, std::vector<uint32_t>, std::greater<>> ready;
+        // A min-heap of the ready passes, kept in the workspace's vector.
+        std::vector<uint32_t>& ready = s_.ready;
+        ready.clear();
+        const auto push = [&](uint32_t p) {
+            ready.push_back(p);
+            std::push_heap(ready.begin(), ready.end(), std::greater<>());
+        };
         for (uint32_t p = 0; p < n; ++p) {
-            if (needed_[p] && indegree[p] == 0) ready.push(p);
+            if (needed_[p] && indegree[p] == 0) push(p);
         }
+        size_t placed = 0;
         while (!ready.empty()) {
-            uint32_t p = ready.top();
-            ready.pop();
-            CompiledPass& compiled = out_.passes.emplace_back();
+            std::pop_heap(ready.begin(), ready.end(), std::greater<>());
+            const uint32_t p = ready.back();
+            ready.pop_back();
+            CompiledPass& compiled = refill(out_.passes, placed++);
             compiled.decl = p;
             compiled.name = pass(p).name;
             compiled.lane = laneOf(pass(p));
+            compiled.batch = 0;
+            compiled.before.images.clear();
+            compiled.before.memory = {};
+            compiled.after.images.clear();
+            compiled.after.memory = {};
             for (uint32_t next : successors.of(p)) {
-                if (--indegree[next] == 0) ready.push(next);
+                if (--indegree[next] == 0) push(next);
             }
         }
+        out_.passes.resize(placed);
         const auto neededCount = static_cast<size_t>(std::count(needed_.begin(), needed_.end(), true));
         if (out_.passes.size() != neededCount) reportCycle(successors, indegree);
     }
@@ -459,34 +536,47 @@ private:
 
     void formBatches() {
         std::array<uint32_t, kLaneCount> count{};
+        size_t batches = 0;
         for (uint32_t i = 0; i < out_.passes.size(); ++i) {
             CompiledPass& compiled = out_.passes[i];
-            if (out_.batches.empty() || out_.batches.back().lane != compiled.lane) {
-                Batch& batch = out_.batches.emplace_back();
+            if (batches == 0 || out_.batches[batches - 1].lane != compiled.lane) {
+                Batch& batch = refill(out_.batches, batches++);
                 batch.lane = compiled.lane;
                 batch.value = ++count[static_cast<size_t>(compiled.lane)];
+                batch.passes.clear();
+                batch.waits.clear();
                 uint32_t length = 1;  // sized once: a batch's list would otherwise grow pass by pass
                 while (i + length < out_.passes.size() && out_.passes[i + length].lane == compiled.lane) ++length;
                 batch.passes.reserve(length);
             }
-            out_.batches.back().passes.push_back(i);
-            compiled.batch = static_cast<uint32_t>(out_.batches.size() - 1);
+            out_.batches[batches - 1].passes.push_back(i);
+            compiled.batch = static_cast<uint32_t>(batches - 1);
         }
+        out_.batches.resize(batches);
     }
 
     void describeResources() {
         out_.resources.resize(graph_.resources.size());
+        std::vector<std::vector<uint32_t>>& families = s_.families;  // per resource, sorted
         for (uint32_t r = 0; r < graph_.resources.size(); ++r) {
             CompiledResource& res = out_.resources[r];
             res.decl = r;
             res.name = resource(r).name;
             res.transient = !resource(r).import;
+            res.used = false;
+            res.firstPass = 0;
+            res.lastPass = 0;
             res.layers = resource(r).kind == ResourceKind::Image && resource(r).image.perView ? graph_.viewCount : 1;
+            res.imageUsage = 0;
+            res.bufferUsage = 0;
+            res.sharing = Sharing::Exclusive;
+            res.families.clear();
+            res.heap = 0;
+            res.offset = 0;
+            res.size = 0;
+            res.aliases.clear();
+            refill(families, r).clear();
         }
-        // Sorted; a resource is used on at most one family per lane, so the arena holds them.
-        std::vector<std::pmr::vector<uint32_t>> families;
-        families.reserve(graph_.resources.size());
-        for (size_t r = 0; r < graph_.resources.size(); ++r) families.emplace_back(&arena_);
         for (uint32_t i = 0; i < out_.passes.size(); ++i) {
             const CompiledPass& compiled = out_.passes[i];
             for (const ResourceUse& use : pass(compiled.decl).uses) {
@@ -496,7 +586,7 @@ private:
                 res.lastPass = i;
                 res.imageUsage |= accessInfo(use.access).imageUsage;
                 res.bufferUsage |= accessInfo(use.access).bufferUsage;
-                std::pmr::vector<uint32_t>& used = families[use.resource];
+                std::vector<uint32_t>& used = families[use.resource];
                 const uint32_t family = out_.lanes[static_cast<size_t>(compiled.lane)].family;
                 auto at = std::lower_bound(used.begin(), used.end(), family);
                 if (at == used.end() || *at != family) used.insert(at, family);
@@ -525,8 +615,10 @@ private:
     }
 
     void placeTransients() {
-        std::vector<PlacementRequest> requests;
-        std::vector<uint32_t> placedResource;
+        std::vector<PlacementRequest>& requests = s_.requests;
+        std::vector<uint32_t>& placedResource = s_.placedResource;
+        requests.clear();
+        placedResource.clear();
         for (CompiledResource& res : out_.resources) {
             if (!res.transient || !res.used) continue;
             if (!device_.memoryRequirements) fail("device '" + device_.name + "' has no memory requirements query");
@@ -537,7 +629,8 @@ private:
             requests.push_back(request);
             placedResource.push_back(res.decl);
         }
-        MemoryPlan plan = planMemory(requests);
+        MemoryPlan& plan = s_.plan;
+        planMemory(requests, s_.planScratch, plan);
         out_.heaps = plan.heaps;
         for (size_t i = 0; i < requests.size(); ++i) {
             CompiledResource& res = out_.resources[placedResource[i]];
@@ -557,14 +650,14 @@ private:
     // implies disjoint lifetimes (the plan's invariant), so every older one it skips is covered.
     void findAliases(const std::vector<PlacementRequest>& requests, const std::vector<uint32_t>& placedResource) {
         auto placed = [&](size_t i) -> const CompiledResource& { return out_.resources[placedResource[i]]; };
-        struct Reach {
-            VkDeviceSize lowest;  // over this entry and every one before it in the heap's list
-            VkDeviceSize highest;
-        };
-        std::vector<std::vector<size_t>> byEnd(out_.heaps.size());  // per heap: by last pass, then index descending
+        std::vector<std::vector<size_t>>& byEnd = s_.byEnd;  // per heap: by last pass, then index descending
+        std::vector<std::vector<Reach>>& reach = s_.reach;
+        for (size_t h = 0; h < out_.heaps.size(); ++h) {
+            refill(byEnd, h).clear();
+            refill(reach, h).clear();
+        }
         for (size_t i = 0; i < requests.size(); ++i) byEnd[placed(i).heap].push_back(i);
-        std::vector<std::vector<Reach>> reach(out_.heaps.size());
-        for (size_t h = 0; h < byEnd.size(); ++h) {
+        for (size_t h = 0; h < out_.heaps.size(); ++h) {
             std::sort(byEnd[h].begin(), byEnd[h].end(), [&](size_t a, size_t b) {
                 return requests[a].lastPass != requests[b].lastPass ? requests[a].lastPass < requests[b].lastPass : a > b;
             });
@@ -574,7 +667,7 @@ private:
                 reach[h].push_back(sofar);
             }
         }
-        std::vector<size_t> kept;
+        std::vector<size_t>& kept = s_.kept;
         for (size_t i = 0; i < requests.size(); ++i) {
             CompiledResource& res = out_.resources[placedResource[i]];
             const std::vector<size_t>& list = byEnd[res.heap];
@@ -609,8 +702,7 @@ private:
     // a dependency on the same lane becomes a barrier, one across lanes a semaphore wait (which
     // orders all memory) plus, where the layout changes, a barrier chained from the wait's stages.
     void synchronize() {
-        states_.reserve(graph_.resources.size());
-        for (size_t r = 0; r < graph_.resources.size(); ++r) states_.emplace_back(&arena_);
+        for (size_t r = 0; r < graph_.resources.size(); ++r) refill(states_, r, &s_.pool).reset();
         for (uint32_t i = 0; i < out_.passes.size(); ++i) {
             CompiledPass& compiled = out_.passes[i];
             for (const MergedUse& use : merged(compiled.decl)) {
@@ -763,10 +855,11 @@ private:
 
     const GraphDecl& graph_;
     const DeviceDesc& device_;
-    CompiledGraph out_;
+    CompiledGraph& out_;
+    Scratch& s_;
     // Each pass's merged uses, pass p's at [mergedBegin_[p], mergedBegin_[p + 1]).
-    std::vector<MergedUse> mergedStore_;
-    std::vector<uint32_t> mergedBegin_;
+    std::vector<MergedUse>& mergedStore_;
+    std::vector<uint32_t>& mergedBegin_;
     std::span<const MergedUse> merged(uint32_t p) const {
         return {mergedStore_.data() + mergedBegin_[p], mergedBegin_[p + 1] - mergedBegin_[p]};
     }
@@ -774,18 +867,24 @@ private:
     uint32_t producerOf(uint32_t r, uint32_t version) const {
         return version < versions_[r] ? producers_[producerBegin_[r] + version] : kNoPass;
     }
-    std::vector<uint32_t> versions_;       // per resource: how many versions are named or written
-    std::vector<uint32_t> producerBegin_;  // per resource: where its versions start in producers_
-    std::vector<uint32_t> producers_;      // the pass writing each version, or kNoPass
-    std::vector<bool> needed_;
-    std::pmr::monotonic_buffer_resource arena_;  // released as a whole when compile() returns
-    std::vector<HazardState> states_;
+    std::vector<uint32_t>& versions_;       // per resource: how many versions are named or written
+    std::vector<uint32_t>& producerBegin_;  // per resource: where its versions start in producers_
+    std::vector<uint32_t>& producers_;      // the pass writing each version, or kNoPass
+    std::vector<bool>& needed_;
+    std::vector<HazardState>& states_;
 };
 
 }  // namespace
 
+void compile(const GraphDecl& graph, const DeviceDesc& device, CompileWorkspace& workspace, CompiledGraph& out) {
+    Compiler(graph, device, *workspace.scratch_, out).run();
+}
+
 CompiledGraph compile(const GraphDecl& graph, const DeviceDesc& device) {
-    return Compiler(graph, device).run();
+    CompileWorkspace workspace;
+    CompiledGraph out;
+    compile(graph, device, workspace, out);
+    return out;
 }
 
 }  // namespace phantom::graph

@@ -5,6 +5,7 @@
 #include "engine/graph/compiled.h"
 #include "engine/graph/desc.h"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -19,5 +20,28 @@ public:
 };
 
 CompiledGraph compile(const GraphDecl& graph, const DeviceDesc& device);
+
+// The compiler's working storage, kept by whoever compiles again and again (the executor, the
+// benches). Compiling into the same workspace and the same CompiledGraph reuses both's storage, so
+// that a second compile of a graph no larger than the first allocates nothing: large scratch
+// vectors freed and allocated on every compile cost more in the allocator than the compile itself.
+class CompileWorkspace {
+public:
+    CompileWorkspace();
+    ~CompileWorkspace();
+    CompileWorkspace(const CompileWorkspace&) = delete;
+    CompileWorkspace& operator=(const CompileWorkspace&) = delete;
+
+    struct Scratch;
+
+private:
+    friend void compile(const GraphDecl&, const DeviceDesc&, CompileWorkspace&, CompiledGraph&);
+    std::unique_ptr<Scratch> scratch_;
+};
+
+// compile() into `out`, reusing its storage and the workspace's. The schedule is the one compile()
+// returns. After a CompileError, `out` holds a partial schedule: compile into a spare and swap it in
+// where the previous schedule must survive a failure.
+void compile(const GraphDecl& graph, const DeviceDesc& device, CompileWorkspace& workspace, CompiledGraph& out);
 
 }  // namespace phantom::graph

@@ -18,11 +18,16 @@ namespace phantom::graph {
 class LifetimeIndex {
 public:
     // Lifetimes lie within [0, passCount).
-    explicit LifetimeIndex(uint32_t passCount) {
+    explicit LifetimeIndex(uint32_t passCount) { reset(passCount); }
+
+    // Empty again, for lifetimes within [0, passCount), keeping the storage for the next plan.
+    void reset(uint32_t passCount) {
+        leaves_ = 1;
         while (leaves_ < passCount) leaves_ *= 2;
         covering_.assign(2 * leaves_, kEnd);
         startingAt_.assign(leaves_, kEnd);
         started_.assign((leaves_ + 63) / 64, 0);
+        entries_.clear();
     }
 
     void insert(uint32_t id, uint32_t first, uint32_t last) {

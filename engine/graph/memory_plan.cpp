@@ -1,7 +1,5 @@
 #include "engine/graph/memory_plan.h"
 
-#include "engine/graph/lifetime_index.h"
-
 #include <algorithm>
 #include <numeric>
 
@@ -12,10 +10,7 @@ VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
     return alignment <= 1 ? value : (value + alignment - 1) / alignment * alignment;
 }
 
-struct Range {
-    VkDeviceSize begin;
-    VkDeviceSize end;
-};
+using Range = MemoryPlanScratch::Range;
 
 // The lowest offset >= 0, aligned, where [offset, offset + size) misses every busy range.
 VkDeviceSize lowestFreeOffset(std::vector<Range>& busy, VkDeviceSize size, VkDeviceSize alignment) {
@@ -35,20 +30,30 @@ bool lifetimesOverlap(const PlacementRequest& a, const PlacementRequest& b) {
 }
 
 MemoryPlan planMemory(const std::vector<PlacementRequest>& requests) {
+    MemoryPlanScratch scratch;
     MemoryPlan plan;
+    planMemory(requests, scratch, plan);
+    return plan;
+}
+
+void planMemory(const std::vector<PlacementRequest>& requests, MemoryPlanScratch& scratch, MemoryPlan& plan) {
     plan.placements.resize(requests.size());
-    std::vector<uint32_t> order(requests.size());
+    plan.heaps.clear();
+    std::vector<uint32_t>& order = scratch.order;
+    order.resize(requests.size());
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-        return requests[a].requirements.size > requests[b].requirements.size;
+    // Largest first, ties in request order (std::stable_sort would allocate a buffer on every plan).
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+        const VkDeviceSize sizeA = requests[a].requirements.size, sizeB = requests[b].requirements.size;
+        return sizeA != sizeB ? sizeA > sizeB : a < b;
     });
     uint32_t passCount = 0;
     for (const PlacementRequest& request : requests) passCount = std::max(passCount, request.lastPass + 1);
 
     // Per heap, the placed requests by lifetime: each placement asks only about the requests that
     // are live with it, so the plan costs what the overlaps cost, not what all pairs would.
-    std::vector<LifetimeIndex> placed;
-    std::vector<Range> busy;
+    std::vector<LifetimeIndex>& placed = scratch.placed;
+    std::vector<Range>& busy = scratch.busy;
     for (uint32_t index : order) {
         const PlacementRequest& request = requests[index];
         uint32_t heap = 0;
@@ -57,7 +62,11 @@ MemoryPlan planMemory(const std::vector<PlacementRequest>& requests) {
         }
         if (heap == plan.heaps.size()) {
             plan.heaps.push_back({0, request.requirements.memoryTypeBits});
-            placed.emplace_back(passCount);
+            if (heap < placed.size()) {
+                placed[heap].reset(passCount);
+            } else {
+                placed.emplace_back(passCount);
+            }
         }
 
         busy.clear();
@@ -71,7 +80,6 @@ MemoryPlan planMemory(const std::vector<PlacementRequest>& requests) {
         plan.heaps[heap].memoryTypeBits &= request.requirements.memoryTypeBits;
         placed[heap].insert(index, request.firstPass, request.lastPass);
     }
-    return plan;
 }
 
 }  // namespace phantom::graph

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "engine/graph/compiled.h"
+#include "engine/graph/lifetime_index.h"
 
 #include <vector>
 
@@ -27,6 +28,21 @@ struct MemoryPlan {
 };
 
 MemoryPlan planMemory(const std::vector<PlacementRequest>& requests);
+
+// The plan's working storage, kept between plans by a caller that plans again and again (the
+// compile workspace), so that a plan of a similar size allocates nothing.
+struct MemoryPlanScratch {
+    struct Range {
+        VkDeviceSize begin;
+        VkDeviceSize end;
+    };
+    std::vector<uint32_t> order;
+    std::vector<LifetimeIndex> placed;  // per heap; only the first plan.heaps.size() are in use
+    std::vector<Range> busy;
+};
+
+// The same plan, written into `plan` with `scratch`'s and `plan`'s storage reused.
+void planMemory(const std::vector<PlacementRequest>& requests, MemoryPlanScratch& scratch, MemoryPlan& plan);
 
 bool lifetimesOverlap(const PlacementRequest& a, const PlacementRequest& b);
 
