@@ -13,6 +13,7 @@
 #include "engine/graph/execute.h"
 #include "engine/reference/light_reference.h"
 #include "engine/scene/shadow_caster.h"
+#include "engine/scene/shapes.h"
 #include "engine/track/camera_projection.h"
 #include "engine/vk/one_shot.h"
 #include "passes/mixed_reality_lighting.h"
@@ -53,60 +54,6 @@ double srgbEncode(double c) {
     return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
 
-// A UV sphere of radius 0.4 resting on the floor at x = -0.6: 2 x segments x (rings - 1) triangles.
-scene::Mesh sphere(int rings, int segments) {
-    scene::Mesh mesh;
-    const glm::vec3 centre(-0.6f, 0.4f, 0.2f);
-    for (int r = 0; r <= rings; ++r) {
-        const double theta = std::numbers::pi * r / rings;
-        for (int s = 0; s <= segments; ++s) {
-            const double phi = 2 * std::numbers::pi * s / segments;
-            const glm::vec3 n(float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)), float(std::sin(theta) * std::sin(phi)));
-            mesh.positions.push_back(centre + 0.4f * n);
-            mesh.normals.push_back(n);
-        }
-    }
-    const auto at = [&](int r, int s) { return uint32_t(r * (segments + 1) + s); };
-    for (int r = 0; r < rings; ++r) {
-        for (int s = 0; s < segments; ++s) {
-            if (r > 0) mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r, s + 1), at(r + 1, s + 1)});
-            if (r < rings - 1) mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r + 1, s + 1), at(r + 1, s)});
-        }
-    }
-    return mesh;
-}
-
-scene::Mesh floorMesh() {
-    scene::Mesh mesh;
-    mesh.positions = {{-6, 0, -6}, {6, 0, -6}, {6, 0, 6}, {-6, 0, 6}};
-    mesh.normals.assign(4, glm::vec3(0, 1, 0));
-    mesh.indices = {0, 2, 1, 0, 3, 2};
-    return mesh;
-}
-
-scene::Mesh boxMesh(const glm::vec3& lo, const glm::vec3& hi) {
-    scene::Mesh mesh;
-    for (int axis = 0; axis < 3; ++axis) {
-        for (int side = 0; side < 2; ++side) {
-            glm::vec3 normal(0.0f);
-            normal[axis] = side ? 1.0f : -1.0f;
-            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-            const auto base = uint32_t(mesh.positions.size());
-            for (int corner = 0; corner < 4; ++corner) {
-                glm::vec3 p;
-                p[axis] = side ? hi[axis] : lo[axis];
-                p[u] = (corner == 1 || corner == 2) ? hi[u] : lo[u];
-                p[v] = corner >= 2 ? hi[v] : lo[v];
-                mesh.positions.push_back(p);
-                mesh.normals.push_back(normal);
-            }
-            if (side) mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-            else mesh.indices.insert(mesh.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
-        }
-    }
-    return mesh;
-}
-
 std::vector<passes::GpuLight> ringLights(uint32_t count) {
     std::vector<passes::GpuLight> lights;
     for (uint32_t l = 0; l < count; ++l) {
@@ -143,7 +90,9 @@ struct MeshBuffers {
 Figures measure(vk::Context& context, const Config& config) {
     const uint32_t width = config.width, height = config.height;
     const size_t pixels = size_t{width} * height;
-    const scene::Mesh floor = floorMesh(), box = boxMesh({0.3f, 0.0f, -0.4f}, {0.9f, 0.7f, 0.2f}), ball = sphere(24, 48);
+    // A 12 m floor, a box on it and a UV sphere of radius 0.4 resting on it at x = -0.6.
+    const scene::Mesh floor = scene::floorMesh(6.0f), box = scene::flatBoxMesh({0.3f, 0.0f, -0.4f}, {0.9f, 0.7f, 0.2f});
+    const scene::Mesh ball = scene::uvSphere({-0.6f, 0.4f, 0.2f}, 0.4f, 24, 48);
     const std::vector<passes::GpuLight> lights = ringLights(config.lights);
 
     passes::ShadowView view;

@@ -8,6 +8,7 @@
 #include "bench/gpu_bench_main.h"
 #include "engine/graph/execute.h"
 #include "engine/scene/shadow_caster.h"
+#include "engine/scene/shapes.h"
 #include "engine/track/camera_projection.h"
 #include "passes/shadow_mask.h"
 #include "passes/shadow_silhouette.h"
@@ -45,39 +46,6 @@ double median(std::vector<double> values) {
     return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
-// A UV sphere of radius 0.5 at height 1: 2 x segments x (rings - 1) triangles, welded at the poles.
-scene::Mesh sphere(int rings, int segments) {
-    scene::Mesh mesh;
-    mesh.positions.emplace_back(0.0f, 1.5f, 0.0f);
-    for (int r = 1; r < rings; ++r) {
-        const double theta = std::numbers::pi * r / rings;
-        for (int s = 0; s < segments; ++s) {
-            const double phi = 2 * std::numbers::pi * s / segments;
-            mesh.positions.emplace_back(float(0.5 * std::sin(theta) * std::cos(phi)), float(1.0 + 0.5 * std::cos(theta)),
-                                        float(0.5 * std::sin(theta) * std::sin(phi)));
-        }
-    }
-    mesh.positions.emplace_back(0.0f, 0.5f, 0.0f);
-    const auto ring = [&](int r, int s) { return uint32_t(1 + (r - 1) * segments + (s % segments)); };
-    const auto bottom = uint32_t(mesh.positions.size() - 1);
-    for (int s = 0; s < segments; ++s) {
-        mesh.indices.insert(mesh.indices.end(), {0u, ring(1, s + 1), ring(1, s)});
-        mesh.indices.insert(mesh.indices.end(), {bottom, ring(rings - 1, s), ring(rings - 1, s + 1)});
-        for (int r = 1; r < rings - 1; ++r) {
-            mesh.indices.insert(mesh.indices.end(), {ring(r, s), ring(r, s + 1), ring(r + 1, s + 1)});
-            mesh.indices.insert(mesh.indices.end(), {ring(r, s), ring(r + 1, s + 1), ring(r + 1, s)});
-        }
-    }
-    return mesh;
-}
-
-scene::Mesh floorMesh() {
-    scene::Mesh mesh;
-    mesh.positions = {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}};
-    mesh.indices = {0, 2, 1, 0, 3, 2};
-    return mesh;
-}
-
 struct Config {
     int rings = 16, segments = 32;
     uint32_t lights = 1;
@@ -93,7 +61,9 @@ struct Figures {
 };
 
 Figures measure(vk::Context& context, const Config& config) {
-    const scene::Mesh ball = sphere(config.rings, config.segments), floor = floorMesh();
+    // A UV sphere of radius 0.5 at height 1 over a 16 m floor.
+    const scene::Mesh ball = scene::uvSphere({0.0f, 1.0f, 0.0f}, 0.5f, config.rings, config.segments);
+    const scene::Mesh floor = scene::floorMesh(8.0f);
     std::vector<std::unique_ptr<scene::ShadowCaster>> casters;
     std::vector<std::unique_ptr<passes::ShadowOccluder>> occluders;
     std::vector<glm::vec4> triangles;

@@ -11,6 +11,11 @@ add_library(phantom_graph STATIC
 target_include_directories(phantom_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_graph PUBLIC Vulkan::Headers)
 
+# The light and fire records the passes and the CPU reference share (header-only), below both.
+add_library(phantom_lighting INTERFACE)
+target_include_directories(phantom_lighting INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_lighting INTERFACE glm::glm)
+
 # Writing outputs through a temporary name (standard library only).
 add_library(phantom_io STATIC io/atomic_file.cpp)
 target_include_directories(phantom_io PUBLIC ${PROJECT_SOURCE_DIR})
@@ -55,12 +60,13 @@ if(NOT PHANTOM_CORE_ONLY)
     reference/light_reference.cpp
     reference/shadow_reference.cpp
     reference/transfer_reference.cpp)
-  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene PRIVATE phantom_bake embree)
+  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene phantom_lighting PRIVATE phantom_bake embree)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)
   # Meshes from files (assimp) and the Embree bake of SH transfer.
-  add_library(phantom_scene STATIC scene/mesh.cpp scene/mesh_topology.cpp scene/ply_bounds.cpp scene/shadow_caster.cpp)
+  add_library(phantom_scene STATIC scene/mesh.cpp scene/mesh_topology.cpp scene/ply_bounds.cpp scene/shadow_caster.cpp
+    scene/shapes.cpp)
   target_include_directories(phantom_scene PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_scene PUBLIC glm::glm PRIVATE assimp::assimp)
 

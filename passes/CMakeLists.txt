@@ -24,4 +24,4 @@ add_library(phantom_passes STATIC
   shadow_silhouette.cpp
   shadow_volume_stencil.cpp
   spin_triangle.cpp)
-target_link_libraries(phantom_passes PUBLIC phantom_graph_exec phantom_vk glm::glm)
+target_link_libraries(phantom_passes PUBLIC phantom_graph_exec phantom_vk phantom_lighting glm::glm)

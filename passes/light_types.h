@@ -1,22 +1,12 @@
-// Virtual lights as every lighting pass reads them: one std430 record per light in a storage
-// buffer, matching `Light` in shaders/include/lights.glsl. The formulas are written out there and in
-// docs/lights.md; engine/reference evaluates the same formulas on the CPU.
+// The light record lives in engine/lighting/light_types.h, below the passes and the CPU reference;
+// the passes name it as their own.
 #pragma once
 
-#include <glm/vec4.hpp>
-
-#include <cstdint>
+#include "engine/lighting/light_types.h"
 
 namespace phantom::passes {
 
-enum class LightType : uint32_t { Point = 0, Spot = 1, Directional = 2 };
-
-struct GpuLight {
-    glm::vec4 position;   // xyz: world position (point, spot); unused for directional
-    glm::vec4 direction;  // xyz: unit direction the light travels (spot axis, directional); w unused
-    glm::vec4 color;      // rgb: intensity (point, spot: irradiance at 1 m facing the light; directional: irradiance), w: range in metres (0: unbounded)
-    glm::vec4 cone;       // x: cos(inner half-angle), y: cos(outer half-angle) (spot); z: type (LightType); w unused
-};
-static_assert(sizeof(GpuLight) == 64, "std430 layout of Light in lights.glsl");
+using lighting::GpuLight;
+using lighting::LightType;
 
 }  // namespace phantom::passes

@@ -19,6 +19,11 @@ target_link_libraries(phantom_graph_alloc_tests PRIVATE phantom_graph GTest::gte
 target_include_directories(phantom_graph_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(phantom_graph_alloc_tests DISCOVERY_TIMEOUT 60)
 
+# The layers point one way: nothing in engine/ includes passes/ (or anything above), nothing in
+# passes/ includes apps/, bench/ or tests/.
+add_test(NAME layers_include_only_downwards
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
+
 # The graph compiler must not depend on a Vulkan driver: its test binary links no libvulkan.
 add_test(NAME graph_tests_need_no_vulkan_library
   COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:phantom_graph_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_vulkan_link.cmake)
@@ -108,8 +113,8 @@ target_compile_definitions(phantom_trace_cli_tests PRIVATE PHANTOM_TRACE_PATH="$
 add_dependencies(phantom_trace_cli_tests phantom-trace)
 gtest_discover_tests(phantom_trace_cli_tests DISCOVERY_TIMEOUT 60)
 
-# Meshes from real files against MANIFEST.md's counts.
-add_executable(phantom_scene_tests scene/mesh_test.cpp)
+# Meshes from real files against MANIFEST.md's counts, and the generated shapes against their closed forms.
+add_executable(phantom_scene_tests scene/mesh_test.cpp scene/shapes_test.cpp)
 target_link_libraries(phantom_scene_tests PRIVATE phantom_scene GTest::gtest_main)
 target_compile_definitions(phantom_scene_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_scene_tests DISCOVERY_TIMEOUT 60)

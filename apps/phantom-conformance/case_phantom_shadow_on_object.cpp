@@ -9,7 +9,7 @@ namespace phantom::conformance {
 CaseResult runPhantomShadowOnVirtualObject(vk::Context& context) {
     LightingCaseScene scene;
     scene.phantoms = {flatBoxMesh({-0.35f, 0.3f, -0.35f}, {0.35f, 0.9f, 0.35f})};
-    scene.objects = {{litFloorMesh(3.0f), {0.6f, 0.7f, 0.5f}}};
+    scene.objects = {{floorMesh(3.0f), {0.6f, 0.7f, 0.5f}}};
     scene.lights = {pointLight({0.5f, 2.4f, 0.3f}, {3.0f, 3.0f, 3.0f})};
     scene.camera.eye = {0.0, 2.4, 3.0};
     scene.camera.target = {0.0, 0.3, 0.0};

@@ -8,7 +8,7 @@ namespace phantom::conformance {
 
 CaseResult runTwoLightsAdditive(vk::Context& context) {
     LightingCaseScene scene;
-    scene.phantoms = {litFloorMesh(3.0f)};
+    scene.phantoms = {floorMesh(3.0f)};
     scene.objects = {{flatBoxMesh({-0.3f, 0.0f, -0.3f}, {0.3f, 0.7f, 0.3f}), {0.9f, 0.9f, 0.9f}}};
     scene.lights = {pointLight({0.9f, 2.0f, 0.2f}, {1.6f, 1.2f, 0.8f}), pointLight({-0.6f, 2.2f, 0.5f}, {0.8f, 1.2f, 1.6f})};
     scene.camera.eye = {0.0, 2.4, 3.2};

@@ -8,7 +8,7 @@ namespace phantom::conformance {
 
 CaseResult runVirtualOnVirtualShadow(vk::Context& context) {
     LightingCaseScene scene;
-    scene.objects = {{litFloorMesh(1.5f), {0.7f, 0.7f, 0.7f}},
+    scene.objects = {{floorMesh(1.5f), {0.7f, 0.7f, 0.7f}},
                      {flatBoxMesh({-0.25f, 0.4f, -0.25f}, {0.25f, 0.7f, 0.25f}), {0.3f, 0.5f, 0.9f}}};
     scene.lights = {spotLight({0.4f, 2.5f, 0.6f}, {0.0f, 0.0f, 0.0f}, {6.0f, 6.0f, 6.0f}, 25.0f, 40.0f)};
     scene.camera.eye = {0.0, 2.6, 3.2};

@@ -89,36 +89,6 @@ MeshBuffers uploadMesh(vk::Context& context, GraphBuilder& graph, const scene::M
 
 }  // namespace
 
-scene::Mesh flatBoxMesh(const glm::vec3& lo, const glm::vec3& hi) {
-    scene::Mesh mesh;
-    for (int axis = 0; axis < 3; ++axis) {
-        for (int side = 0; side < 2; ++side) {
-            glm::vec3 normal(0.0f);
-            normal[axis] = side ? 1.0f : -1.0f;
-            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-            const auto base = static_cast<uint32_t>(mesh.positions.size());
-            for (int corner = 0; corner < 4; ++corner) {
-                glm::vec3 p;
-                p[axis] = side ? hi[axis] : lo[axis];
-                p[u] = (corner == 1 || corner == 2) ? hi[u] : lo[u];
-                p[v] = corner >= 2 ? hi[v] : lo[v];
-                mesh.positions.push_back(p);
-                mesh.normals.push_back(normal);
-            }
-            // (u, v) runs counter-clockwise seen from +axis; the minus side turns the other way.
-            if (side) mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-            else mesh.indices.insert(mesh.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
-        }
-    }
-    return mesh;
-}
-
-scene::Mesh litFloorMesh(float halfExtent) {
-    scene::Mesh mesh = floorMesh(halfExtent);
-    mesh.normals.assign(mesh.positions.size(), glm::vec3(0, 1, 0));
-    return mesh;
-}
-
 passes::GpuLight pointLight(const glm::vec3& position, const glm::vec3& intensity, float range) {
     passes::GpuLight light{};
     light.position = glm::vec4(position, 1.0f);
@@ -300,7 +270,7 @@ CaseResult lightingResult(const LightingCaseScene& scene, const LightingRun& run
 
 LightingCaseScene phantomPlaneScene() {
     LightingCaseScene s;
-    s.phantoms = {litFloorMesh(3.0f)};
+    s.phantoms = {floorMesh(3.0f)};
     s.objects = {{flatBoxMesh({-0.3f, 0.0f, -0.3f}, {0.3f, 0.6f, 0.3f}), {0.8f, 0.5f, 0.3f}}};
     s.lights = {spotLight({-0.8f, 2.0f, 2.2f}, {0.0f, 0.0f, 0.0f}, {5.0f, 4.6f, 4.0f}, 18.0f, 30.0f),
                 pointLight({1.2f, 2.0f, -0.6f}, {2.5f, 2.5f, 3.0f})};

@@ -34,10 +34,7 @@ struct LightingCaseScene {
     size_t shadowBudget = std::numeric_limits<size_t>::max();
 };
 
-// Flat-shaded: four vertices and one normal per face, wound outwards.
-scene::Mesh flatBoxMesh(const glm::vec3& lo, const glm::vec3& hi);
-// floorMesh with its +y normals.
-scene::Mesh litFloorMesh(float halfExtent);
+using scene::flatBoxMesh;  // four vertices and one normal per face, wound outwards
 
 passes::GpuLight pointLight(const glm::vec3& position, const glm::vec3& intensity, float range = 0.0f);
 passes::GpuLight spotLight(const glm::vec3& position, const glm::vec3& target, const glm::vec3& intensity,

@@ -67,22 +67,6 @@ glm::mat4 clipFromWorld(const ShadowCamera& camera) {
     return glm::mat4(projection * cameraFromWorld(camera));
 }
 
-scene::Mesh floorMesh(float halfExtent) {
-    scene::Mesh mesh;
-    const float e = halfExtent;
-    mesh.positions = {{-e, 0, -e}, {e, 0, -e}, {e, 0, e}, {-e, 0, e}};
-    mesh.indices = {0, 2, 1, 0, 3, 2};  // normal +y
-    return mesh;
-}
-
-scene::Mesh boxMesh(const glm::vec3& lo, const glm::vec3& hi) {
-    scene::Mesh mesh;
-    for (int i = 0; i < 8; ++i) mesh.positions.emplace_back(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
-    const uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) mesh.indices.insert(mesh.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
-    return mesh;
-}
-
 passes::ShadowView shadowView(const ShadowCamera& camera) {
     passes::ShadowView view;
     view.fx = view.fy = camera.focal;

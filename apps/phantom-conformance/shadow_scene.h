@@ -5,6 +5,7 @@
 
 #include "apps/phantom-conformance/conformance_case.h"
 #include "engine/scene/mesh.h"
+#include "engine/scene/shapes.h"
 #include "passes/shadow_volume_choice.h"
 
 #include <glm/glm.hpp>
@@ -29,8 +30,8 @@ struct ShadowScene {
     std::vector<passes::ShadowLight> lights;
 };
 
-scene::Mesh floorMesh(float halfExtent);
-scene::Mesh boxMesh(const glm::vec3& lo, const glm::vec3& hi);  // closed, wound outwards
+using scene::boxMesh;  // closed, wound outwards: what the shadow cases cast with
+using scene::floorMesh;
 
 passes::ShadowView shadowView(const ShadowCamera& camera);
 // The camera's projection (infinite far plane) times its view matrix.

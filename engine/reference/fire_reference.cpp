@@ -24,7 +24,7 @@ constexpr uint32_t kPhaseChannel = 7;
 const glm::dvec3 kEmberColor{1.0, 0.25, 0.04};
 const glm::dvec3 kFlameColor{1.0, 0.7, 0.3};
 
-double livesLived(const passes::FireParams& fire, uint32_t particle, double seconds) {
+double livesLived(const lighting::FireParams& fire, uint32_t particle, double seconds) {
     return seconds / fire.lifetime + fireUniform(fire.seed, particle, 0, kPhaseChannel);
 }
 
@@ -37,16 +37,16 @@ double fireUniform(uint32_t seed, uint32_t particle, uint32_t generation, uint32
     return static_cast<double>(h >> 8) / 16777216.0;
 }
 
-std::vector<FireParticle> fireParticles(const passes::FireParams& fire, double seconds) {
-    passes::checkFireParams(fire);
-    passes::checkFireTime(seconds);
+std::vector<FireParticle> fireParticles(const lighting::FireParams& fire, double seconds) {
+    lighting::checkFireParams(fire);
+    lighting::checkFireTime(seconds);
     const double pi = std::numbers::pi;
     const glm::dvec3 emitter(fire.emitterPosition);
     std::vector<FireParticle> particles(fire.particleCount);
     for (uint32_t i = 0; i < fire.particleCount; ++i) {
         const double lives = livesLived(fire, i, seconds);
         const double generation = std::floor(lives);
-        const uint32_t g = passes::fireLivesElapsed(lives);
+        const uint32_t g = lighting::fireLivesElapsed(lives);
         const double lived = lives - generation;
         const double age = lived * fire.lifetime;
         const double radius = fire.emitterRadius * std::sqrt(fireUniform(fire.seed, i, g, 0));
@@ -68,9 +68,9 @@ std::vector<FireParticle> fireParticles(const passes::FireParams& fire, double s
     return particles;
 }
 
-double fireGenerationMargin(const passes::FireParams& fire, double seconds) {
-    passes::checkFireParams(fire);
-    passes::checkFireTime(seconds);
+double fireGenerationMargin(const lighting::FireParams& fire, double seconds) {
+    lighting::checkFireParams(fire);
+    lighting::checkFireTime(seconds);
     double margin = 0.5;
     for (uint32_t i = 0; i < fire.particleCount; ++i) {
         const double lived = livesLived(fire, i, seconds) - std::floor(livesLived(fire, i, seconds));
@@ -86,7 +86,7 @@ uint32_t fireGroupOf(double remaining, uint32_t groups) {
 
 std::vector<PointLight> fireGroupLights(const std::vector<FireParticle>& particles, uint32_t groups,
                                         const glm::dvec3& emitter, double range) {
-    passes::checkFireGroups(groups, static_cast<uint32_t>(particles.size()));
+    lighting::checkFireGroups(groups, static_cast<uint32_t>(particles.size()));
     std::vector<PointLight> lights(groups);
     if (groups == particles.size()) {
         for (size_t i = 0; i < particles.size(); ++i) lights[i] = {particles[i].position, particles[i].intensity, range};

@@ -4,7 +4,7 @@
 // (E = I max(0, n.l) / max(d^2, 1e-8) * window(d)). The accuracy half of the fire's tests and figures.
 #pragma once
 
-#include "passes/fire_params.h"
+#include "engine/lighting/fire_params.h"
 
 #include <glm/vec3.hpp>
 
@@ -30,11 +30,11 @@ struct PointLight {
 double fireUniform(uint32_t seed, uint32_t particle, uint32_t generation, uint32_t channel);
 
 // Every particle of `fire` at `seconds`. Throws std::invalid_argument for bad parameters.
-std::vector<FireParticle> fireParticles(const passes::FireParams& fire, double seconds);
+std::vector<FireParticle> fireParticles(const lighting::FireParams& fire, double seconds);
 
 // How far the nearest particle is from a birth or death at `seconds`, in fractions of a life: at a
 // margin below float precision, float and double may disagree on a particle's generation.
-double fireGenerationMargin(const passes::FireParams& fire, double seconds);
+double fireGenerationMargin(const lighting::FireParams& fire, double seconds);
 
 // The group of a particle: floor(remaining * K) in single precision (the GPU's rule), at most K - 1.
 uint32_t fireGroupOf(double remaining, uint32_t groups);

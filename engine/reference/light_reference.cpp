@@ -36,10 +36,10 @@ double smoothstep(double edge0, double edge1, double x) {
 
 }  // namespace
 
-glm::dvec3 referenceIrradiance(const passes::GpuLight& light, const glm::dvec3& point, const glm::dvec3& normal) {
+glm::dvec3 referenceIrradiance(const lighting::GpuLight& light, const glm::dvec3& point, const glm::dvec3& normal) {
     const glm::dvec3 intensity(light.color);
-    const auto type = static_cast<passes::LightType>(static_cast<uint32_t>(light.cone.z));
-    if (type == passes::LightType::Directional) {
+    const auto type = static_cast<lighting::LightType>(static_cast<uint32_t>(light.cone.z));
+    if (type == lighting::LightType::Directional) {
         return intensity * std::max(0.0, -glm::dot(normal, glm::dvec3(light.direction)));
     }
     const glm::dvec3 toLight = glm::dvec3(light.position) - point;
@@ -52,7 +52,7 @@ glm::dvec3 referenceIrradiance(const passes::GpuLight& light, const glm::dvec3& 
         window = std::pow(std::clamp(1.0 - std::pow(q, 4.0), 0.0, 1.0), 2.0);
     }
     double falloff = std::max(0.0, glm::dot(normal, l)) / distance2 * window;
-    if (type == passes::LightType::Spot) {
+    if (type == lighting::LightType::Spot) {
         falloff *= smoothstep(light.cone.y, light.cone.x, glm::dot(-l, glm::dvec3(light.direction)));
     }
     return intensity * falloff;
@@ -101,9 +101,9 @@ ReferenceLighting referenceLighting(const LightingScene& scene, const PinholeVie
 
             glm::dvec3 sum(0.0);
             for (size_t l = 0; l < lights; ++l) {
-                const passes::GpuLight& light = scene.lights[l];
+                const lighting::GpuLight& light = scene.lights[l];
                 const bool directional =
-                    static_cast<passes::LightType>(static_cast<uint32_t>(light.cone.z)) == passes::LightType::Directional;
+                    static_cast<lighting::LightType>(static_cast<uint32_t>(light.cone.z)) == lighting::LightType::Directional;
                 const glm::dvec3 toLight = directional ? -glm::dvec3(light.direction) : glm::dvec3(light.position) - point;
                 const bool castsShadow = scene.shadowed.empty() || scene.shadowed[l];
                 bool lit = true;

@@ -12,7 +12,7 @@
 
 #include "engine/reference/shadow_reference.h"
 #include "engine/scene/mesh.h"
-#include "passes/light_types.h"
+#include "engine/lighting/light_types.h"
 
 #include <glm/vec3.hpp>
 
@@ -30,7 +30,7 @@ struct LightingSurface {
 
 struct LightingScene {
     std::vector<LightingSurface> surfaces;
-    std::vector<passes::GpuLight> lights;
+    std::vector<lighting::GpuLight> lights;
     std::vector<bool> shadowed;      // per light; empty: every light casts shadows
     glm::dvec3 objectAmbient{0.0};   // ambient irradiance / pi at the virtual objects
 };
@@ -48,7 +48,7 @@ struct ReferenceLighting {
 };
 
 // The irradiance one light gives a point with unit normal n (lights.glsl's formulas, in double).
-glm::dvec3 referenceIrradiance(const passes::GpuLight& light, const glm::dvec3& point, const glm::dvec3& normal);
+glm::dvec3 referenceIrradiance(const lighting::GpuLight& light, const glm::dvec3& point, const glm::dvec3& normal);
 
 // Throws std::invalid_argument naming the problem: an empty image, non-positive focal lengths, no
 // surfaces, a surface without one normal per vertex, a `shadowed` list of the wrong length.

@@ -24,11 +24,11 @@ scene::Mesh square(float y, float e) {
     return mesh;
 }
 
-passes::GpuLight pointAt(const glm::vec3& p, float intensity) {
-    passes::GpuLight light{};
+lighting::GpuLight pointAt(const glm::vec3& p, float intensity) {
+    lighting::GpuLight light{};
     light.position = glm::vec4(p, 1.0f);
     light.color = glm::vec4(glm::vec3(intensity), 0.0f);
-    light.cone.z = float(passes::LightType::Point);
+    light.cone.z = float(lighting::LightType::Point);
     return light;
 }
 
@@ -87,18 +87,18 @@ TEST(LightReference, ABoxAboveTheFloorShadowsTheFloorUnderIt) {
 }
 
 TEST(LightReference, SpotConeAndDirectionalIrradiance) {
-    passes::GpuLight spot = pointAt({0, 1, 0}, 2.0f);
+    lighting::GpuLight spot = pointAt({0, 1, 0}, 2.0f);
     spot.direction = {0, -1, 0, 0};
-    spot.cone = {std::cos(0.1f), std::cos(0.5f), float(passes::LightType::Spot), 0.0f};
+    spot.cone = {std::cos(0.1f), std::cos(0.5f), float(lighting::LightType::Spot), 0.0f};
     EXPECT_NEAR(referenceIrradiance(spot, {0, 0, 0}, {0, 1, 0}).x, 2.0, 1e-6);
     const double angle = 0.3, t = (std::cos(angle) - std::cos(0.5)) / (std::cos(0.1) - std::cos(0.5));
     const glm::dvec3 p(std::tan(angle), 0, 0);
     const double d2 = 1.0 + p.x * p.x;
     EXPECT_NEAR(referenceIrradiance(spot, p, {0, 1, 0}).x, 2.0 * t * t * (3 - 2 * t) / d2 / std::sqrt(d2), 1e-5);
-    passes::GpuLight sun{};
+    lighting::GpuLight sun{};
     sun.direction = glm::vec4(0.0f, -std::sqrt(0.5f), -std::sqrt(0.5f), 0.0f);
     sun.color = {1.0f, 1.0f, 1.0f, 0.0f};
-    sun.cone.z = float(passes::LightType::Directional);
+    sun.cone.z = float(lighting::LightType::Directional);
     EXPECT_NEAR(referenceIrradiance(sun, {9, 9, 9}, {0, 1, 0}).x, std::sqrt(0.5), 1e-6);
 }
 
