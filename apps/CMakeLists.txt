@@ -8,14 +8,17 @@ target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk phantom_
 add_library(phantom_hmd_lib STATIC
   phantom-hmd/demo_frame.cpp
   phantom-hmd/output_slots.cpp
+  phantom-hmd/run_fault.cpp
   phantom-hmd/run_stats.cpp
   phantom-hmd/stop_signal.cpp)
 target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json)
 
 # The scene runtime: capture, tracking, and the scene's frame (OpenCV and the engine's loaders).
 add_library(phantom_scene_runtime STATIC
+  phantom-hmd/input_loss.cpp
   phantom-hmd/scene_assets.cpp
   phantom-hmd/scene_frame.cpp
+  phantom-hmd/scene_limits.cpp
   phantom-hmd/scene_run.cpp)
 target_link_libraries(phantom_scene_runtime PUBLIC phantom_hmd_lib phantom_scene_file phantom_track phantom_bake phantom_sh
   opencv_imgcodecs)

@@ -20,6 +20,7 @@ add_library(phantom_vk STATIC
   vk/check.cpp
   vk/context.cpp
   vk/debug.cpp
+  vk/fault_injection.cpp
   vk/descriptors.cpp
   vk/memory.cpp
   vk/one_shot.cpp

@@ -87,14 +87,15 @@ ShadowSilhouettePass::ShadowSilhouettePass(const vk::Context& context)
               sizeof(Push), VK_SHADER_STAGE_COMPUTE_BIT, "shadow_silhouette.layout"),
       pipeline_(context, layout_, "shadow_silhouette.comp", "shadow_silhouette") {}
 
-uint64_t ShadowSilhouettePass::volumeCapacity(const ShadowOccluder& occluder) const {
-    return std::min(occluder.maxVolumeVertices(), maxStorageVertices_);
-}
-
 ShadowVolume ShadowSilhouettePass::add(GraphBuilder& graph, const std::string& name, ResourceRef occluderBuffer,
                                        const ShadowOccluder& occluder, const ShadowLight& light,
                                        const glm::mat4& worldFromModel, bool caps) {
     validateShadowLight(light, name);
+    if (occluder.maxVolumeVertices() > maxStorageVertices_) {
+        throw std::length_error("shadow volume '" + name + "' of occluder '" + occluder.name() + "': its worst case of " +
+                                std::to_string(occluder.maxVolumeVertices()) + " vertices is past the " +
+                                std::to_string(maxStorageVertices_) + " one storage buffer binding holds (maxStorageBufferRange)");
+    }
     ShadowVolume volume;
     graph.addPass("shadow_volume_reset." + name, QueueClass::Compute, true, [&](PassBuilder& pass) {
         volume.drawCommand = pass.write(pass.createBuffer("shadow_volume_draw." + name, 4 * sizeof(uint32_t)),

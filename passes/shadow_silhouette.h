@@ -67,14 +67,14 @@ public:
     // `occluderBuffer`: the occluder's buffer imported into `graph` (usage storage); `occluder` is
     // read while frames are recorded, so it must outlive the graph. Caps are written only for
     // z-fail. Throws std::invalid_argument for a non-finite light.
-    // The volume buffer holds the worst case, or as many vertices as one storage buffer binding may
-    // (maxStorageBufferRange) when that is less; geometry past it is dropped, never written out of
-    // bounds (a real silhouette is far smaller than the worst case).
+    // The volume buffer holds the worst case; throws std::length_error naming the occluder and the
+    // limit when that is past one storage buffer binding (maxStorageBufferRange), rather than
+    // dropping geometry (apps/phantom-hmd/scene_limits.h refuses such a scene when it loads).
     ShadowVolume add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef occluderBuffer,
                      const ShadowOccluder& occluder, const ShadowLight& light, const glm::mat4& worldFromModel,
                      bool caps);
 
-    uint64_t volumeCapacity(const ShadowOccluder& occluder) const;
+    uint64_t volumeCapacity(const ShadowOccluder& occluder) const { return occluder.maxVolumeVertices(); }
 
 private:
     uint64_t maxStorageVertices_ = 0;

@@ -173,3 +173,17 @@ target_compile_definitions(phantom_bad_input_tests PRIVATE PHANTOM_HMD_PATH="$<T
   PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
 add_dependencies(phantom_bad_input_tests phantom-hmd phantom-bake phantom-trace phantom-conformance)
 gtest_discover_tests(phantom_bad_input_tests DISCOVERY_TIMEOUT 60)
+
+# Issue 14's faults, each on the real program: a disk that fills (a small tmpfs, as root), a camera
+# that goes away mid-run, a scene too large for the device, a lost device or exhausted device memory
+# (PHANTOM_INJECT_VK_ERROR): exit 1, the file, pass or limit named, nothing half-written.
+add_executable(phantom_fault_tests apps/fault_disk_test.cpp apps/fault_device_test.cpp apps/fault_input_test.cpp
+  apps/fault_scene_size_test.cpp)
+target_include_directories(phantom_fault_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_fault_tests PRIVATE phantom_track GTest::gtest_main nlohmann_json::nlohmann_json opencv_core
+  opencv_imgcodecs opencv_videoio)
+target_compile_definitions(phantom_fault_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_fault_tests phantom-hmd phantom-bake)
+gtest_discover_tests(phantom_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")

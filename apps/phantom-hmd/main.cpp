@@ -4,6 +4,7 @@
 #include "apps/common/cli.h"
 #include "apps/common/frame_bounds.h"
 #include "apps/phantom-hmd/demo_frame.h"
+#include "apps/phantom-hmd/run_fault.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_run.h"
 #include "apps/phantom-hmd/stop_signal.h"
@@ -36,6 +37,8 @@ struct Options {
     std::string quality;
     std::string tracking;
     int trackingNice = 10;
+    std::string onInputLoss = "end";
+    double inputWait = 10;
     track::DetectorSettings detector;
 };
 
@@ -101,22 +104,32 @@ int run(const Options& options, const apps::DemoSize& size) {
         }
     };
     uint32_t lastSlot = 0, rendered = 0;
+    std::optional<apps::RunFault> fault;
     apps::catchStopSignals();
     for (; rendered < options.frames && (rendered == 0 || !apps::stopSignal()); ++rendered) {
-        lastSlot = executor.beginFrame();
-        collect();
-        captured[executor.frameIndex()] = demo.prepare(executor, lastSlot, executor.frameIndex());
-        executor.submitFrame();
+        try {
+            const uint32_t slot = executor.beginFrame();
+            collect();
+            captured[executor.frameIndex()] = demo.prepare(executor, slot, executor.frameIndex());
+            executor.submitFrame();
+            lastSlot = slot;
+        } catch (const vk::Error& error) {
+            fault = apps::faultOf(error);
+            break;
+        }
     }
-    executor.finish();
+    apps::finishFrames(executor, fault);
     collect();
 
-    writeOutputImages(options.out, size, demo.readback(lastSlot));
+    const bool frameWritten = rendered > 0 && !(fault && fault->deviceLost());
+    if (frameWritten) writeOutputImages(options.out, size, demo.readback(lastSlot));
     if (!options.stats.empty()) {
         nlohmann::json json = stats.toJson(context.deviceName(), size.width, size.height, size.views, executor);
+        if (fault) json["fault"] = apps::faultJson(*fault, rendered);
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
         std::printf("stats written to %s\n", options.stats.c_str());
     }
+    if (fault) return apps::reportFault(*fault, rendered, frameWritten, !options.stats.empty());
     if (const int failed = apps::validationVerdict(context, "phantom-hmd")) return failed;
     if (const int stopped = apps::reportStop(rendered, options.frames)) return stopped;
     return 0;
@@ -166,6 +179,15 @@ int main(int argc, char** argv) {
                    "with --tracking latest, the tracking thread's nice value above the renderer's: higher leaves the renderer more CPU (default 10)")
         ->check(CLI::Range(0, 19))
         ->needs(scene);
+    app.add_option("--on-input-loss", options.onInputLoss,
+                   "when the input goes away mid-run (a camera unplugged, a video cut short, a frame missing from a sequence) "
+                   "and the tracking is lost: end the run (exit 1), or wait up to --input-wait seconds for it (default end)")
+        ->check(CLI::IsMember({"end", "wait"}))
+        ->needs(scene);
+    app.add_option("--input-wait", options.inputWait,
+                   "with --on-input-loss wait, how long a loss may last, in seconds of the run's clock (default 10)")
+        ->check(apps::numberIn(0, 3600, true))
+        ->needs(scene);
     track::DetectorSettings& d = options.detector;
     auto* family = app.add_option("--family", d.family, "tag family (scenes)")->needs(scene);
     auto* decimate = app.add_option("--decimate", d.decimate, "quad decimation (scenes)")->check(apps::numberIn(1, 16))->needs(scene);
@@ -193,6 +215,7 @@ int main(int argc, char** argv) {
             if (sharpening->count()) o.sharpening = d.sharpening;
             if (threads->count()) o.threads = d.threads;
             run.trackingNice = options.trackingNice;
+            run.inputLoss = {options.onInputLoss == "wait" ? apps::OnInputLoss::Wait : apps::OnInputLoss::End, options.inputWait};
             if (tracking->count()) {
                 run.trackingWait = options.tracking == "wait" ? apps::TrackingWait::EachFrame : apps::TrackingWait::Latest;
             }

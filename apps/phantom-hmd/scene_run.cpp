@@ -2,8 +2,11 @@
 
 #include "apps/common/frame_bounds.h"
 #include "apps/common/png.h"
+#include "apps/phantom-hmd/input_loss.h"
+#include "apps/phantom-hmd/run_fault.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_frame.h"
+#include "apps/phantom-hmd/scene_limits.h"
 #include "apps/phantom-hmd/stop_signal.h"
 #include "engine/io/atomic_file.h"
 #include "engine/scene/mesh_topology.h"
@@ -195,6 +198,7 @@ int runScene(const SceneRunOptions& options) {
     vk::Context context(contextOptions(options.device, "phantom-hmd"));
     reportDevice(context);
     checkFrameFitsDevice(context, "input '" + input + "'", frameSize.width, frameSize.height, 1, options.framesInFlight);
+    checkSceneFitsDevice(context, assets, options.framesInFlight);
 
     SceneFrame frame(context, assets, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
@@ -222,6 +226,8 @@ int runScene(const SceneRunOptions& options) {
     std::optional<std::chrono::steady_clock::time_point> firstCapture;
     const auto runStart = std::chrono::steady_clock::now();
     std::optional<uint64_t> lastUsed;  // the sequence of the tracking result the previous frame used
+    InputLoss inputLoss(options.inputLoss);
+    std::optional<RunFault> fault;
     catchStopSignals();
     while (rendered < options.frames && (rendered == 0 || !stopSignal())) {
         std::optional<track::CapturedFrame> camera = capture.waitLatest(std::chrono::milliseconds(5000));
@@ -253,16 +259,23 @@ int runScene(const SceneRunOptions& options) {
         if (pose.cameraFromWorld) state.viewFromWorld = matrixOf(*pose.cameraFromWorld);
         state.lights = newest ? lights.place(newest->result) : lights.place(track::TrackResult{});
         state.seconds = seconds;
-        recompiles += executor.updateGraph(frame.buildGraph(state)) ? 1 : 0;
+        try {
+            recompiles += executor.updateGraph(frame.buildGraph(state)) ? 1 : 0;
 
-        lastSlot = executor.beginFrame();
-        collect();
-        captured[executor.frameIndex()] = camera->captureTime;
-        frame.prepare(executor, lastSlot, camera->image, state);
-        executor.submitFrame();
+            const uint32_t slot = executor.beginFrame();
+            collect();
+            captured[executor.frameIndex()] = camera->captureTime;
+            frame.prepare(executor, slot, camera->image, state);
+            executor.submitFrame();
+            lastSlot = slot;
+        } catch (const vk::Error& error) {
+            fault = faultOf(error);
+            break;
+        }
         ++rendered;
+        if (!inputLoss.keepGoing(*camera, seconds, pose.status)) break;
     }
-    executor.finish();
+    finishFrames(executor, fault);
     collect();
     const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
     tracking.latest();  // an error of the frame tracked last
@@ -281,6 +294,28 @@ int runScene(const SceneRunOptions& options) {
                 static_cast<unsigned long>(counts.skipped), static_cast<unsigned long>(trackingStats.withoutPose()),
                 trackingStats.medianAgeFrames());
     if (const int failed = validationVerdict(context, "phantom-hmd")) return failed;
+    auto writeStats = [&] {
+        if (options.stats.empty()) return false;
+        nlohmann::json json = stats.toJson(context.deviceName(), frame.width(), frame.height(), 1, executor);
+        json["tracking"] = trackingStats.toJson(counts, runSeconds);
+        json["tracking"]["wait"] = wait == TrackingWait::EachFrame ? "each_frame" : "latest";
+        json["tracking"]["dropped"] = capture.dropped();
+        json["input"] = inputLoss.toJson();
+        if (fault) json["fault"] = faultJson(*fault, rendered);
+        io::writeFileAtomically(options.stats, json.dump(2) + "\n");
+        return true;
+    };
+    const auto writeFrame = [&] {
+        std::filesystem::create_directories(options.out);
+        const std::filesystem::path png = std::filesystem::path(options.out) / "frame.png";
+        writePng(png, frame.width(), frame.height(), frame.readback(lastSlot));
+        std::printf("wrote %s\n", png.c_str());
+    };
+    if (fault) {
+        const bool frameWritten = rendered > 0 && !fault->deviceLost();
+        if (frameWritten) writeFrame();
+        return reportFault(*fault, rendered, frameWritten, writeStats());
+    }
     if (rendered > 0 && trackingStats.withoutPose() == rendered) {
         std::fprintf(stderr, "phantom-hmd: input '%s': no tracking result arrived within the %u frames (tracking takes longer "
                              "than the run: more --frames, or --tracking wait); virtual content stayed hidden\n", input.c_str(), rendered);
@@ -292,18 +327,11 @@ int runScene(const SceneRunOptions& options) {
         std::fprintf(stderr, ") was in view in %u frames; virtual content stayed hidden\n", rendered);
         return kExitRuntimeFailure;
     }
-    if (rendered > 0) {
-        std::filesystem::create_directories(options.out);
-        const std::filesystem::path png = std::filesystem::path(options.out) / "frame.png";
-        writePng(png, frame.width(), frame.height(), frame.readback(lastSlot));
-        std::printf("wrote %s\n", png.c_str());
-    }
-    if (!options.stats.empty()) {
-        nlohmann::json json = stats.toJson(context.deviceName(), frame.width(), frame.height(), 1, executor);
-        json["tracking"] = trackingStats.toJson(counts, runSeconds);
-        json["tracking"]["wait"] = wait == TrackingWait::EachFrame ? "each_frame" : "latest";
-        json["tracking"]["dropped"] = capture.dropped();
-        io::writeFileAtomically(options.stats, json.dump(2) + "\n");
+    if (rendered > 0) writeFrame();
+    writeStats();
+    if (const std::string lost = inputLoss.failure(input); !lost.empty()) {
+        std::fprintf(stderr, "phantom-hmd: %s\n", lost.c_str());
+        return kExitRuntimeFailure;
     }
     if (const int stopped = reportStop(rendered, options.frames)) return stopped;
     return 0;

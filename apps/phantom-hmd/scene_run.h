@@ -5,6 +5,7 @@
 #pragma once
 
 #include "apps/common/cli.h"
+#include "apps/phantom-hmd/input_loss.h"
 
 #include <cstdint>
 #include <optional>
@@ -45,6 +46,7 @@ struct SceneRunOptions {
     // by design), Latest for a live camera or a file played --pace'd as one.
     std::optional<TrackingWait> trackingWait;
     int trackingNice = 10;  // the tracking thread's nice value above the renderer's with Latest (TrackingThreadOptions)
+    InputLossOptions inputLoss;  // what a camera that goes away mid-run does (input_loss.h)
 };
 
 int runScene(const SceneRunOptions& options);

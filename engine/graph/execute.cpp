@@ -4,8 +4,10 @@
 #include "engine/graph/structure.h"
 #include "engine/vk/debug.h"
 #include "engine/vk/descriptors.h"
+#include "engine/vk/fault_injection.h"
 
 #include <algorithm>
+#include <exception>
 #include <set>
 
 namespace phantom::graph {
@@ -20,6 +22,32 @@ uint8_t capsOf(VkQueueFlags flags) {
     if (flags & VK_QUEUE_COMPUTE_BIT) caps |= kQueueCompute;
     if (flags & VK_QUEUE_TRANSFER_BIT) caps |= kQueueTransfer;
     return caps;
+}
+
+// Runs `onUnwind` when the scope is left by an exception.
+template <class F>
+class OnUnwind {
+public:
+    explicit OnUnwind(F onUnwind) : onUnwind_(std::move(onUnwind)) {}
+    ~OnUnwind() {
+        if (std::uncaught_exceptions() > exceptions_) onUnwind_();
+    }
+    OnUnwind(const OnUnwind&) = delete;
+    OnUnwind& operator=(const OnUnwind&) = delete;
+
+private:
+    F onUnwind_;
+    int exceptions_ = std::uncaught_exceptions();
+};
+
+// A lane's batch by its passes, for an error that happened while submitting or waiting for it.
+std::string batchText(const CompiledGraph& compiled, const Batch& batch) {
+    std::string text = "the " + std::string(laneName(batch.lane)) + " lane's batch of pass";
+    text += batch.passes.size() == 1 ? " " : "es ";
+    for (size_t i = 0; i < batch.passes.size(); ++i) {
+        text += (i > 0 ? ", '" : "'") + compiled.passes[batch.passes[i]].name + "'";
+    }
+    return text;
 }
 
 vk::ImageInfo imageInfoOf(const ResourceDecl& decl, const CompiledResource& res) {
@@ -135,6 +163,9 @@ struct Executor::Slot {
     std::vector<bool> timestampWritten;
     std::array<uint64_t, kLaneCount> signalled{};
     bool inFlight = false;
+    // A frame a Vulkan error cut short: some batches went to the GPU and are waited for, but its
+    // timestamps and timing are not read (passes it recorded may never have been submitted).
+    bool partial = false;
     uint64_t frameIndex = 0;
     std::chrono::steady_clock::time_point submitted;
 
@@ -269,12 +300,25 @@ void Executor::retire(Slot& slot) {
     wait.semaphoreCount = static_cast<uint32_t>(kLaneCount);
     wait.pSemaphores = timelines_.data();
     wait.pValues = slot.signalled.data();
-    VkResult result = vkWaitSemaphores(context_.device(), &wait, kFrameTimeoutNs);
+    const std::optional<VkResult> injected = vk::injectedFault(vk::FaultSite::Wait, slot.frameIndex, "");
+    VkResult result = injected ? *injected : vkWaitSemaphores(context_.device(), &wait, kFrameTimeoutNs);
+    const std::string where = "waiting for frame " + std::to_string(slot.frameIndex) + " to complete (the GPU does not "
+                              "say which of its passes failed; the frame's last is '" +
+                              (compiled_.passes.empty() ? std::string() : compiled_.passes.back().name) + "')";
     if (result == VK_TIMEOUT) {
-        throw vk::DeviceLost("frame " + std::to_string(slot.frameIndex) + " did not complete within 20 s",
-                             VK_ERROR_DEVICE_LOST);
+        throw vk::DeviceLost(where + ": it did not complete within 20 s", VK_ERROR_DEVICE_LOST);
     }
-    vk::check(result, "vkWaitSemaphores");
+    try {
+        vk::check(result, "vkWaitSemaphores");
+    } catch (const vk::Error& error) {
+        vk::rethrowWhere(error, where);
+    }
+    if (slot.partial) {
+        std::fill(slot.timestampWritten.begin(), slot.timestampWritten.end(), false);
+        slot.partial = false;
+        slot.inFlight = false;
+        return;
+    }
     FrameTiming timing;
     timing.frameIndex = slot.frameIndex;
     timing.submitted = slot.submitted;
@@ -413,7 +457,14 @@ void Executor::recordPass(Slot& slot, VkCommandBuffer cmd, uint32_t passIndex) {
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
     }
-    if (decl.record) decl.record(ctx);
+    try {
+        if (const std::optional<VkResult> injected = vk::injectedFault(vk::FaultSite::Record, frameIndex_, compiled.name)) {
+            vk::check(*injected, "recording");
+        }
+        if (decl.record) decl.record(ctx);
+    } catch (const vk::Error& error) {
+        vk::rethrowWhere(error, "recording pass '" + compiled.name + "' of frame " + std::to_string(frameIndex_));
+    }
     if (rendering) vkCmdEndRendering(cmd);
 
     emit(compiled.after);
@@ -434,6 +485,13 @@ void Executor::submitFrame() {
     }
     const std::array<uint64_t, kLaneCount> base = laneValue_;
     slot.submitted = std::chrono::steady_clock::now();
+    // A frame an error cuts short: what was submitted still runs on the GPU, and finish() waits
+    // for it before the slot's resources may go.
+    const OnUnwind partial{[&] {
+        slot.signalled = laneValue_;
+        slot.inFlight = slot.partial = true;
+        slot.frameIndex = frameIndex_;
+    }};
     for (size_t b = 0; b < compiled_.batches.size(); ++b) {
         const Batch& batch = compiled_.batches[b];
         VkCommandBuffer cmd = slot.batchCommands[b];
@@ -444,7 +502,11 @@ void Executor::submitFrame() {
             vk::ScopedDescriptorArena attach(context_, cmd, *slot.descriptors);
             for (uint32_t passIndex : batch.passes) recordPass(slot, cmd, passIndex);
         }
-        PHANTOM_VK(vkEndCommandBuffer(cmd));
+        try {
+            vk::check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+        } catch (const vk::Error& error) {
+            vk::rethrowWhere(error, "recording " + batchText(compiled_, batch) + " of frame " + std::to_string(frameIndex_));
+        }
 
         std::vector<VkSemaphoreSubmitInfo> waits;
         for (const SemaphoreWait& wait : batch.waits) {
@@ -469,7 +531,16 @@ void Executor::submitFrame() {
         submit.signalSemaphoreInfoCount = 1;
         submit.pSignalSemaphoreInfos = &signal;
         const LaneQueue& queue = compiled_.lanes[lane];
-        PHANTOM_VK(vkQueueSubmit2(context_.queue(queue.family, queue.queueIndex), 1, &submit, VK_NULL_HANDLE));
+        std::optional<VkResult> injected;
+        for (size_t i = 0; i < batch.passes.size() && !injected; ++i) {
+            injected = vk::injectedFault(vk::FaultSite::Submit, frameIndex_, compiled_.passes[batch.passes[i]].name);
+        }
+        try {
+            vk::check(injected ? *injected : vkQueueSubmit2(context_.queue(queue.family, queue.queueIndex), 1, &submit, VK_NULL_HANDLE),
+                      "vkQueueSubmit2");
+        } catch (const vk::Error& error) {
+            vk::rethrowWhere(error, "submitting " + batchText(compiled_, batch) + " of frame " + std::to_string(frameIndex_));
+        }
         laneValue_[lane] = signal.value;
     }
     slot.signalled = laneValue_;

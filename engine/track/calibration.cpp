@@ -51,14 +51,16 @@ Calibration readCalibration(const std::filesystem::path& path) {
 }
 
 void writeCalibration(const std::filesystem::path& path, const Calibration& calibration) {
-    io::writeThroughTemporary(path, [&](const std::filesystem::path& temporary) {
-        cv::FileStorage file(temporary.string(), cv::FileStorage::WRITE);
-        if (!file.isOpened()) throw CalibrationError("cannot write calibration '" + path.string() + "'");
-        file << "image_width" << calibration.width << "image_height" << calibration.height;
-        file << "camera_matrix" << cv::Mat(calibration.cameraMatrix);
-        file << "distortion_coefficients" << cv::Mat(calibration.distortion, true);
-        file << "avg_reprojection_error" << calibration.rmsError;
-    });
+    // Built in memory and written by writeFileAtomically: FileStorage ignores a failed write or
+    // close, so a full disk would leave a cut calibration behind.
+    // The name only picks the format (by its extension), as it did for a file.
+    cv::FileStorage file(path.filename().string(), cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    if (!file.isOpened()) throw CalibrationError("cannot write calibration '" + path.string() + "'");
+    file << "image_width" << calibration.width << "image_height" << calibration.height;
+    file << "camera_matrix" << cv::Mat(calibration.cameraMatrix);
+    file << "distortion_coefficients" << cv::Mat(calibration.distortion, true);
+    file << "avg_reprojection_error" << calibration.rmsError;
+    io::writeFileAtomically(path, file.releaseAndGetString());
 }
 
 void checkFrameSize(const Calibration& calibration, const std::string& source, int width, int height) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <thread>
 
 namespace phantom::track {
 
@@ -21,8 +22,15 @@ namespace fs = std::filesystem;
 std::string sizeText(cv::Size size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
 
 CapturedFrame stamped(cv::Mat image, uint64_t sequence) {
-    return CapturedFrame{std::move(image), sequence, std::chrono::steady_clock::now()};
+    return CapturedFrame{std::move(image), sequence, std::chrono::steady_clock::now(), {}};
 }
+
+CapturedFrame missingFrame(cv::Size size, uint64_t sequence, std::string why) {
+    return CapturedFrame{cv::Mat::zeros(size, CV_8UC3), sequence, std::chrono::steady_clock::now(), std::move(why)};
+}
+
+// How long a camera that delivers nothing is waited for before each missing frame: a frame period.
+constexpr auto kCameraRetry = std::chrono::milliseconds(33);
 
 // Cameras and videos may deliver grey or BGRA frames; every consumer gets BGR.
 cv::Mat asBgr(const cv::Mat& image) {
@@ -64,6 +72,27 @@ struct SequencePattern {
         if (digits.size() < static_cast<size_t>(width)) digits.insert(0, static_cast<size_t>(width) - digits.size(), zeroPadded ? '0' : ' ');
         return prefix + digits + suffix;
     }
+
+    // The highest index of a file in the pattern's directory that matches it, if any.
+    std::optional<uint64_t> lastIndex() const {
+        const fs::path stem(prefix);
+        const fs::path directory = stem.has_filename() ? stem.parent_path() : stem;
+        const std::string head = stem.has_filename() ? stem.filename().string() : "";
+        std::error_code error;
+        std::optional<uint64_t> last;
+        for (const fs::directory_entry& entry : fs::directory_iterator(directory.empty() ? "." : directory, error)) {
+            const std::string name = entry.path().filename().string();
+            if (name.size() <= head.size() + suffix.size() || name.rfind(head, 0) != 0 ||
+                name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+                continue;
+            }
+            const std::string digits = name.substr(head.size(), name.size() - head.size() - suffix.size());
+            if (digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+            const uint64_t index = std::stoull(digits);
+            if (path(index) == (directory / name).string() || path(index) == name) last = std::max(last.value_or(0), index);
+        }
+        return last;
+    }
 };
 
 bool allDigits(const std::string& text) {
@@ -98,6 +127,7 @@ public:
         }
         pending_ = readImage(pattern_.path(first_), spec_);
         size_ = pending_.size();
+        last_ = pattern_.lastIndex().value_or(first_);
     }
 
     std::optional<CapturedFrame> read() override {
@@ -107,7 +137,11 @@ public:
             image = std::move(pending_);
         } else {
             const std::string path = pattern_.path(index);
-            if (!fs::exists(path)) return std::nullopt;
+            if (!fs::exists(path)) {
+                if (index >= last_) return std::nullopt;
+                return missingFrame(size_, next_++, "'" + path + "' is missing (the sequence goes on to index " + std::to_string(last_) + ")");
+            }
+            last_ = std::max(last_, index);
             image = readImage(path, spec_);
             if (image.size() != size_) {
                 throw CaptureError(spec_ + ": '" + path + "' is " + sizeText(image.size()) + " but the sequence began at " + sizeText(size_));
@@ -126,6 +160,7 @@ private:
     std::string spec_;
     SequencePattern pattern_;
     uint64_t first_ = 0;
+    uint64_t last_ = 0;  // the highest index found on opening, or read since
     uint64_t next_ = 0;
     cv::Mat pending_;
     cv::Size size_;
@@ -135,13 +170,16 @@ private:
 // camera that opens but delivers nothing fails there, and the frame size is known.
 class VideoStream final : public CaptureSource {
 public:
-    VideoStream(std::string name, cv::VideoCapture capture, bool isCamera) : name_(std::move(name)), capture_(std::move(capture)), camera_(isCamera) {
+    VideoStream(std::string name, cv::VideoCapture capture, std::optional<int> cameraIndex)
+        : name_(std::move(name)), capture_(std::move(capture)), camera_(cameraIndex.has_value()), cameraIndex_(cameraIndex.value_or(0)) {
         cv::Mat first;
         if (!capture_.read(first) || first.empty()) {
             throw CaptureError(name_ + (camera_ ? ": the camera opened but delivered no frame" : ": the video has no frame that can be read"));
         }
         pending_ = asBgr(first);
         size_ = pending_.size();
+        const double counted = camera_ ? 0.0 : capture_.get(cv::CAP_PROP_FRAME_COUNT);
+        headerFrames_ = counted > 0 && counted < 1e9 ? static_cast<uint64_t>(counted) : 0;
     }
 
     std::optional<CapturedFrame> read() override {
@@ -150,8 +188,13 @@ public:
             image = std::move(pending_);
         } else {
             cv::Mat raw;
-            if (!capture_.read(raw) || raw.empty()) {
-                if (camera_) throw CaptureError(name_ + ": the camera stopped delivering frames");
+            if (!readRaw(raw)) {
+                if (camera_) return missingCameraFrame();
+                if (next_ < headerFrames_) {
+                    const uint64_t frame = next_++;
+                    return missingFrame(size_, frame, "the video has no readable frame " + std::to_string(frame) + " of the " +
+                                                          std::to_string(headerFrames_) + " its header counts (the file is cut short)");
+                }
                 return std::nullopt;
             }
             image = asBgr(raw);
@@ -167,9 +210,35 @@ public:
     cv::Size frameSize() const override { return size_; }
 
 private:
+    // A file cut short stays cut: once a read fails, the rest are missing without trying the decoder.
+    bool readRaw(cv::Mat& raw) {
+        if (!camera_ && cut_) return false;
+        const bool read = capture_.isOpened() && capture_.read(raw) && !raw.empty() && asBgr(raw).size() == size_;
+        if (!read && !camera_) cut_ = true;
+        return read;
+    }
+
+    // A camera that delivers nothing has stalled or gone (unplugged: its device node disappears).
+    // It is closed, and reopened once its node is back; meanwhile each read waits a frame period.
+    CapturedFrame missingCameraFrame() {
+        const std::string device = "/dev/video" + std::to_string(cameraIndex_);
+        std::string why = "the camera stopped delivering frames";
+        capture_.release();
+        std::this_thread::sleep_for(kCameraRetry);
+        if (!fs::exists(device)) {
+            why = device + " is gone (the camera was unplugged)";
+        } else if (!capture_.open(cameraIndex_, cv::CAP_V4L2)) {
+            why = device + " is back but cannot be opened (V4L2)";
+        }
+        return missingFrame(size_, next_++, why);
+    }
+
     std::string name_;
     cv::VideoCapture capture_;
     bool camera_;
+    int cameraIndex_ = 0;
+    uint64_t headerFrames_ = 0;  // the frame count the file's header gives; 0 when it gives none
+    bool cut_ = false;
     uint64_t next_ = 0;
     cv::Mat pending_;
     cv::Size size_;
@@ -187,7 +256,7 @@ std::unique_ptr<CaptureSource> openCamera(const std::string& spec) {
     if (!fs::exists(device)) throw CaptureError(spec + ": no camera (" + device + " does not exist)");
     cv::VideoCapture capture(*index, cv::CAP_V4L2);
     if (!capture.isOpened()) throw CaptureError(spec + ": no camera could be opened at " + device + " (V4L2)");
-    return std::make_unique<VideoStream>(spec, std::move(capture), true);
+    return std::make_unique<VideoStream>(spec, std::move(capture), *index);
 }
 
 std::unique_ptr<CaptureSource> openDemo(const std::string& spec) {
@@ -217,7 +286,7 @@ std::unique_ptr<CaptureSource> openCapture(const std::string& spec) {
     if (!fs::exists(spec)) throw CaptureError(spec + ": no such file");
     cv::VideoCapture capture(spec, cv::CAP_ANY);
     if (!capture.isOpened()) throw CaptureError(spec + ": cannot be opened as a video (OpenCV VideoCapture)");
-    return std::make_unique<VideoStream>(spec, std::move(capture), false);
+    return std::make_unique<VideoStream>(spec, std::move(capture), std::nullopt);
 }
 
 }  // namespace phantom::track

@@ -4,9 +4,15 @@
 // Specs accepted by openCapture():
 //   photo.png               the same still frame on every read (a camera looking at a still scene)
 //   frames/img_%04d.png     an image sequence; the first index is 0 or 1, whichever exists; it ends
-//                           after the last consecutive file
-//   clip.avi                a video file (OpenCV VideoCapture); its end is the end of the stream
-//   cam:N                   V4L2 camera N
+//                           after the last file; a file missing before it is a missing frame
+//   clip.avi                a video file (OpenCV VideoCapture); its end is the end of the stream, and
+//                           frames its header counts past the last readable one are missing (a
+//                           file cut short)
+//   cam:N                   V4L2 camera N; while it delivers nothing (unplugged, stalled) each read
+//                           is a missing frame a frame period later, and it is reopened when back
+//
+// A missing frame is the camera going away: a black image, with `missing` saying why, so that the
+// run goes on (tracking holds, then is lost) and decides whether to wait or end.
 //   demo, demo:WxH          the synthetic orbiting camera (640x480 unless a size is given)
 #pragma once
 
@@ -30,6 +36,7 @@ struct CapturedFrame {
     cv::Mat image;  // CV_8UC3, BGR
     uint64_t sequence = 0;  // 0, 1, 2, ... in the order the source delivered them
     std::chrono::steady_clock::time_point captureTime;  // when read() got the frame from the source
+    std::string missing;  // non-empty: the source had no frame here (why); image is black
 };
 
 class CaptureSource {

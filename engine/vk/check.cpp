@@ -31,4 +31,10 @@ void check(VkResult result, const char* call) {
     throw Error(what, result);
 }
 
+void rethrowWhere(const Error& error, const std::string& where) {
+    const std::string what = where + ": " + error.what();
+    if (dynamic_cast<const DeviceLost*>(&error)) throw DeviceLost(what, error.result());
+    throw Error(what, error.result());
+}
+
 }  // namespace phantom::vk

@@ -28,6 +28,10 @@ const char* resultName(VkResult result);
 // Throws for any result other than VK_SUCCESS.
 void check(VkResult result, const char* call);
 
+// Throws `error` again with `where` (what the program was doing: the pass being recorded or
+// submitted) ahead of its message; a DeviceLost stays a DeviceLost.
+[[noreturn]] void rethrowWhere(const Error& error, const std::string& where);
+
 }  // namespace phantom::vk
 
 #define PHANTOM_VK(call) ::phantom::vk::check((call), #call)

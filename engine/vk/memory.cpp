@@ -35,7 +35,8 @@ DeviceMemory::DeviceMemory(const Context& context, VkDeviceSize size, uint32_t t
     info.allocationSize = size;
     info.memoryTypeIndex = typeIndex;
     if (dedicatedImage || dedicatedBuffer) info.pNext = &dedicated;
-    PHANTOM_VK(vkAllocateMemory(device_, &info, nullptr, &memory_));
+    check(vkAllocateMemory(device_, &info, nullptr, &memory_),
+          ("vkAllocateMemory of " + std::to_string(size) + " bytes for '" + name + "'").c_str());
     setName(context, VK_OBJECT_TYPE_DEVICE_MEMORY, memory_, name);
     gLiveBytes += size;
     ++gLiveAllocations;

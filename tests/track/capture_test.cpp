@@ -69,13 +69,21 @@ TEST_F(CaptureTest, StillImageGivesTheSameFrameOnEveryRead) {
 
 TEST_F(CaptureTest, SequenceFromIndexOneEndsAfterTheLastFile) {
     for (int i = 1; i <= 3; ++i) ASSERT_TRUE(cv::imwrite(path(cv::format("img_%04d.png", i)), numberedFrame(i)));
-    ASSERT_TRUE(cv::imwrite(path("img_0005.png"), numberedFrame(5)));  // after a gap: not part of the sequence
+    ASSERT_TRUE(cv::imwrite(path("img_0005.png"), numberedFrame(5)));  // after a gap: frame 4 is missing
+    ASSERT_TRUE(cv::imwrite(path("img_05.png"), numberedFrame(6)));     // not the pattern's padding: not a frame
     std::unique_ptr<CaptureSource> source = openCapture(path("img_%04d.png"));
     EXPECT_FALSE(source->live());
-    for (int i = 1; i <= 3; ++i) {
+    for (int i = 1; i <= 5; ++i) {
         std::optional<CapturedFrame> read = source->read();
         ASSERT_TRUE(read.has_value()) << i;
         EXPECT_EQ(read->sequence, static_cast<uint64_t>(i - 1));
+        if (i == 4) {
+            EXPECT_NE(read->missing.find(path("img_0004.png") + "' is missing"), std::string::npos) << read->missing;
+            EXPECT_EQ(cv::countNonZero(read->image.reshape(1)), 0);
+            EXPECT_EQ(read->image.size(), numberedFrame(1).size());
+            continue;
+        }
+        EXPECT_TRUE(read->missing.empty()) << i;
         EXPECT_TRUE(identical(read->image, numberedFrame(i))) << i;
     }
     EXPECT_FALSE(source->read().has_value());
@@ -112,6 +120,36 @@ TEST_F(CaptureTest, VideoFileEndsAfterItsLastFrame) {
         ++count;
     }
     EXPECT_EQ(count, 5);
+}
+
+TEST_F(CaptureTest, AVideoCutShortGivesMissingFramesUpToItsHeaderCount) {
+    const std::string file = path("cut.avi");
+    const cv::Size size(64, 48);
+    {
+        cv::VideoWriter writer(file, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, size);
+        if (!writer.isOpened()) GTEST_SKIP() << "this OpenCV cannot write MJPG .avi files";
+        cv::Mat noise(size, CV_8UC3);
+        for (int i = 0; i < 30; ++i) {
+            cv::randu(noise, 0, 255);  // incompressible: each frame takes its share of the file
+            writer.write(noise);
+        }
+    }
+    std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+    std::unique_ptr<CaptureSource> source = openCapture(file);
+    uint64_t readable = 0, missing = 0;
+    while (std::optional<CapturedFrame> read = source->read()) {
+        if (read->missing.empty()) {
+            EXPECT_EQ(missing, 0u) << "a readable frame after the cut";
+            ++readable;
+        } else {
+            EXPECT_NE(read->missing.find("of the 30 its header counts (the file is cut short)"), std::string::npos) << read->missing;
+            EXPECT_EQ(read->image.size(), size);
+            ++missing;
+        }
+    }
+    EXPECT_GT(readable, 5u);
+    EXPECT_LT(readable, 25u);
+    EXPECT_EQ(readable + missing, 30u);
 }
 
 TEST_F(CaptureTest, DemoCameraIsDeterministicAndSized) {

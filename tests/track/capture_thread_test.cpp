@@ -23,7 +23,7 @@ public:
         if (failAt_ && next_ == *failAt_) throw CaptureError("counting source: frame " + std::to_string(next_) + " is unreadable");
         if (next_ == frames_) return std::nullopt;
         ++*reads_;
-        return CapturedFrame{cv::Mat(2, 2, CV_8UC3, cv::Scalar::all(1)), next_++, std::chrono::steady_clock::now()};
+        return CapturedFrame{cv::Mat(2, 2, CV_8UC3, cv::Scalar::all(1)), next_++, std::chrono::steady_clock::now(), {}};
     }
     std::string describe() const override { return "counting source"; }
     bool live() const override { return live_; }
