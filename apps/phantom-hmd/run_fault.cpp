@@ -24,7 +24,7 @@ nlohmann::json faultJson(const RunFault& fault, uint32_t framesRendered) {
 }
 
 int reportFault(const RunFault& fault, uint32_t framesRendered, bool frameWritten, bool statsWritten) {
-    std::fprintf(stderr, "phantom-hmd: %s%s\n", fault.deviceLost() ? "device lost: " : "", fault.message.c_str());
+    std::fprintf(stderr, "phantom-hmd: %s\n", fault.message.c_str());
     std::fprintf(stderr, "phantom-hmd: the run stopped after %u frame(s); %s%s\n", framesRendered,
                  frameWritten ? "the last completed frame is written"
                               : (fault.deviceLost() ? "no frame is written (a lost device cannot be read back)" : "no frame is written"),

@@ -80,16 +80,16 @@ private:
 
 void addMesh(Budget& budget, const std::string& what, const scene::Mesh& mesh, const std::optional<scene::ShadowCaster>& caster,
              bool lit, uint32_t shadowVolumes) {
-    budget.add(what + "'s positions", mesh.positions.size() * sizeof(glm::vec4), false);
-    budget.add(what + "'s indices", mesh.indices.size() * sizeof(uint32_t), false);
-    if (lit) budget.add(what + "'s lit vertices", mesh.positions.size() * sizeof(passes::LitVertex), false);
+    budget.add("the positions of " + what, mesh.positions.size() * sizeof(glm::vec4), false);
+    budget.add("the indices of " + what, mesh.indices.size() * sizeof(uint32_t), false);
+    if (lit) budget.add("the lit vertices of " + what, mesh.positions.size() * sizeof(passes::LitVertex), false);
     if (!caster) return;
-    budget.add(what + "'s occluder positions", caster->positions.size() * sizeof(glm::vec4), true);
-    budget.add(what + "'s occluder triangles", caster->indices.size() * sizeof(uint32_t), true);
-    budget.add(what + "'s occluder edges", caster->edges.size() * sizeof(glm::uvec4), true);
-    budget.add(what + "'s occluder edge faces", caster->edgeFaces.size() * sizeof(uint32_t), true);
+    budget.add("the occluder positions of " + what, caster->positions.size() * sizeof(glm::vec4), true);
+    budget.add("the occluder triangles of " + what, caster->indices.size() * sizeof(uint32_t), true);
+    budget.add("the occluder edges of " + what, caster->edges.size() * sizeof(glm::uvec4), true);
+    budget.add("the occluder edge faces of " + what, caster->edgeFaces.size() * sizeof(uint32_t), true);
     for (uint32_t v = 0; v < shadowVolumes; ++v) {
-        budget.add(what + "'s shadow volume (worst case: every triangle capped, every edge extruded)", volumeBytes(*caster), true);
+        budget.add("the shadow volume of " + what + " (worst case: every triangle capped, every edge extruded)", volumeBytes(*caster), true);
     }
 }
 
@@ -105,10 +105,10 @@ void checkSceneFitsDevice(const vk::Context& context, const SceneAssets& assets,
     for (const SceneObject& o : assets.objects) {
         const std::string what = "object '" + o.name + "'";
         addMesh(budget, what, o.mesh, o.caster, assets.lit(), volumes);
-        if (o.bake) budget.add(what + "'s baked transfer", o.bake->payload.size() * sizeof(float), true);
+        if (o.bake) budget.add("the baked transfer of " + what, o.bake->payload.size() * sizeof(float), true);
     }
     for (const SceneReceiver& r : assets.receivers) {
-        budget.add("receiver '" + assets.phantoms[r.phantom].name + "'s baked ratios", r.bake.payload.size() * sizeof(float), true);
+        budget.add("the baked ratios of receiver '" + assets.phantoms[r.phantom].name + "'", r.bake.payload.size() * sizeof(float), true);
     }
     budget.checkHeaps();
 }

@@ -40,8 +40,9 @@ void expectNoTemporary(const fs::path& dir) {
 std::vector<std::string> demoPasses(const fs::path& dir) {
     const SplitRun run = runProgramSplit(PHANTOM_HMD_PATH, "--device llvmpipe --size 64x48 --frames 1 --stats clean.json --out clean", dir);
     EXPECT_EQ(run.exitCode, 0) << run.err;
+    const json stats = readJson(dir / "clean.json");
     std::vector<std::string> names;
-    for (const json& pass : readJson(dir / "clean.json")["passes"]) names.push_back(pass["name"]);
+    for (const json& pass : stats["passes"]) names.push_back(pass["name"]);
     return names;
 }
 
@@ -51,10 +52,10 @@ TEST(PhantomHmdDeviceFaults, ALostDeviceAtSubmitNamesTheBatchAndWritesTheStats) 
     ASSERT_FALSE(passes.empty());
     const SplitRun run = runInjected(dir, "device_lost@submit:frame=3");
     EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
-    EXPECT_NE(run.err.find("device lost: submitting the "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("phantom-hmd: submitting the "), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("lane's batch of pass"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("'" + passes.front() + "'"), std::string::npos) << run.err;
-    EXPECT_NE(run.err.find("of frame 3: vkQueueSubmit2 failed: VK_ERROR_DEVICE_LOST"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("of frame 3: the Vulkan device was lost: vkQueueSubmit2 failed: VK_ERROR_DEVICE_LOST"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("stopped after 3 frame(s)"), std::string::npos) << run.err;
     const json stats = readJson(dir / "stats.json");
     ASSERT_FALSE(stats.is_discarded());
@@ -75,7 +76,7 @@ TEST(PhantomHmdDeviceFaults, OutOfDeviceMemoryWhileRecordingNamesThePass) {
     EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
     EXPECT_NE(run.err.find("recording pass '" + pass + "' of frame 2"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("VK_ERROR_OUT_OF_DEVICE_MEMORY"), std::string::npos) << run.err;
-    EXPECT_EQ(run.err.find("device lost"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("device was lost"), std::string::npos) << run.err;
     const json stats = readJson(dir / "stats.json");
     ASSERT_FALSE(stats.is_discarded());
     EXPECT_EQ(stats["frames"], 2);
@@ -92,7 +93,7 @@ TEST(PhantomHmdDeviceFaults, ALostDeviceWhileWaitingForAFrame) {
     const fs::path dir = freshDirectory("fault-device-lost-wait");
     const SplitRun run = runInjected(dir, "device_lost@wait:frame=1");
     EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
-    EXPECT_NE(run.err.find("device lost: waiting for frame 1 to complete"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("phantom-hmd: waiting for frame 1 to complete"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("the frame's last is '"), std::string::npos) << run.err;
     const json stats = readJson(dir / "stats.json");
     ASSERT_FALSE(stats.is_discarded());

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sys/mount.h>
 #include <unistd.h>
@@ -18,12 +20,13 @@ using phantom::testing::freshDirectory;
 using phantom::testing::runProgramSplit;
 using phantom::testing::SplitRun;
 
-constexpr size_t kFreeBytes = 4096;  // left free, so that a writer gets part of its bytes on disk
+// Left free, so that a writer gets part of its bytes on disk before the disk is full.
+constexpr size_t kFreeBytes = 4096;
 
-// A 64 KiB tmpfs at `dir`/disk, filled with a filler file until kFreeBytes are left.
+// A 64 KiB tmpfs at `dir`/disk, filled with a filler file until `leave` bytes are left.
 class SmallDisk : public ::testing::Test {
 protected:
-    void mountFull(const std::string& name) {
+    void mountFull(const std::string& name, size_t leave = kFreeBytes) {
         dir_ = freshDirectory("fault-disk-" + name);
         disk_ = dir_ / "disk";
         fs::create_directories(disk_);
@@ -34,7 +37,7 @@ protected:
         mounted_ = true;
         std::ofstream filler(disk_ / "filler", std::ios::binary);
         const std::vector<char> block(1024, 'x');
-        while (fs::space(disk_).available > kFreeBytes && filler.write(block.data(), block.size())) filler.flush();
+        while (fs::space(disk_).available > leave && filler.write(block.data(), block.size())) filler.flush();
     }
     void TearDown() override {
         if (mounted_) ::umount(disk_.c_str());
@@ -44,7 +47,7 @@ protected:
     void expectNothingWritten() const {
         std::vector<std::string> left;
         for (const auto& entry : fs::recursive_directory_iterator(disk_)) {
-            if (entry.path().filename() != "filler") left.push_back(entry.path().string());
+            if (!entry.is_directory() && entry.path().filename() != "filler") left.push_back(entry.path().string());
         }
         EXPECT_TRUE(left.empty()) << "left on the full disk: " << (left.empty() ? "" : left.front());
     }
@@ -65,13 +68,13 @@ const std::string kBunny = "'" PHANTOM_TEST_DATA "/meshes/stanford_bun_zipper_re
 TEST_F(SmallDisk, FramePngIsRefusedByName) {
     mountFull("png");
     const fs::path out = disk_ / "out";
-    // 256x192 of the demo's gradient and triangle encodes to well over the 4 KiB left.
-    const SplitRun run = runProgramSplit(PHANTOM_HMD_PATH, "--device llvmpipe --frames 2 --size 256x192 --out '" + out.string() + "'", dir_);
+    // 1024x768 of the demo's gradient and triangle encodes to about 35 KB, well over the 4 KiB left.
+    const SplitRun run = runProgramSplit(PHANTOM_HMD_PATH, "--device llvmpipe --frames 2 --size 1024x768 --out '" + out.string() + "'", dir_);
     expectFullDiskError(run, out / "frame.png");
 }
 
 TEST_F(SmallDisk, StatsJsonIsRefusedByName) {
-    mountFull("stats");
+    mountFull("stats", 0);  // the stats (about 1 KB) would fit in the 4 KiB
     const fs::path stats = disk_ / "stats.json";
     const SplitRun run = runProgramSplit(PHANTOM_HMD_PATH, "--device llvmpipe --frames 2 --size 64x48 --out out --stats '" + stats.string() + "'", dir_);
     expectFullDiskError(run, stats);

@@ -85,7 +85,7 @@ TEST_F(InputLoss, EndStopsTheRunOnceTheTrackIsLost) {
     EXPECT_NE(result.err.find("tracking held 2 frame(s), then was lost; the run ended (--on-input-loss end"), std::string::npos) << result.err;
     const json stats = readStats(dir);
     ASSERT_FALSE(stats.is_discarded());
-    EXPECT_EQ(stats["frames"], 6);
+    EXPECT_EQ(stats["tracking"]["frame_pose_of"].size(), 6u);  // frames drawn
     EXPECT_EQ(stats["tracking"]["tracked"], 3);
     EXPECT_EQ(stats["tracking"]["held"], kHoldFrames);
     EXPECT_EQ(stats["tracking"]["lost"], 1);
@@ -111,7 +111,7 @@ TEST_F(InputLoss, WaitGoesOnWhenTheInputComesBack) {
     EXPECT_NE(result.out.find("input back at frame 8 after 5 missing frame(s)"), std::string::npos) << result.out;
     const json stats = readStats(dir);
     ASSERT_FALSE(stats.is_discarded());
-    EXPECT_EQ(stats["frames"], 10);
+    EXPECT_EQ(stats["tracking"]["frame_pose_of"].size(), 10u);
     EXPECT_EQ(stats["tracking"]["tracked"], 5);
     EXPECT_EQ(stats["tracking"]["held"], kHoldFrames);
     EXPECT_EQ(stats["tracking"]["lost"], 3);
@@ -128,7 +128,7 @@ TEST_F(InputLoss, WaitEndsWhenTheInputStaysAway) {
     EXPECT_NE(result.err.find("it did not come back within --input-wait 0.09 s"), std::string::npos) << result.err;
     const json stats = readStats(dir);
     ASSERT_FALSE(stats.is_discarded());
-    EXPECT_EQ(stats["frames"], 7);
+    EXPECT_EQ(stats["tracking"]["frame_pose_of"].size(), 7u);
     EXPECT_EQ(stats["input"]["losses"][0]["outcome"], "timed out");
 }
 

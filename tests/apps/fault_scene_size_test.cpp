@@ -52,7 +52,7 @@ TEST(PhantomHmdSceneSize, AShadowVolumePastMaxStorageBufferRangeIsRefusedAtLoad)
     EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
     // 6 vertices a triangle for its caps and 6 a face of each edge (3 a triangle): 24 x 2n^2 x 16 bytes.
     const uint64_t worstCase = uint64_t{24} * 2 * kQuads * kQuads * 16;
-    EXPECT_NE(run.err.find("the scene is too large for the device: phantom 'slab''s shadow volume"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("the scene is too large for the device: the shadow volume of phantom 'slab'"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("is " + std::to_string(worstCase) + " bytes"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("maxStorageBufferRange of 134217728 bytes"), std::string::npos) << run.err;
     EXPECT_EQ(run.out.find("frames "), std::string::npos) << "refused before the first frame: " << run.out;
