@@ -302,16 +302,17 @@ void Executor::retire(Slot& slot) {
     wait.pValues = slot.signalled.data();
     const std::optional<VkResult> injected = vk::injectedFault(vk::FaultSite::Wait, slot.frameIndex, "");
     VkResult result = injected ? *injected : vkWaitSemaphores(context_.device(), &wait, kFrameTimeoutNs);
-    const std::string where = "waiting for frame " + std::to_string(slot.frameIndex) + " to complete (the GPU does not "
-                              "say which of its passes failed; the frame's last is '" +
-                              (compiled_.passes.empty() ? std::string() : compiled_.passes.back().name) + "')";
+    auto where = [&] {
+        return "waiting for frame " + std::to_string(slot.frameIndex) + " to complete (the GPU does not say which of its "
+               "passes failed; the frame's last is '" + (compiled_.passes.empty() ? std::string() : compiled_.passes.back().name) + "')";
+    };
     if (result == VK_TIMEOUT) {
-        throw vk::DeviceLost(where + ": it did not complete within 20 s", VK_ERROR_DEVICE_LOST);
+        throw vk::DeviceLost(where() + ": it did not complete within 20 s", VK_ERROR_DEVICE_LOST);
     }
     try {
         vk::check(result, "vkWaitSemaphores");
     } catch (const vk::Error& error) {
-        vk::rethrowWhere(error, where);
+        vk::rethrowWhere(error, where());
     }
     if (slot.partial) {
         std::fill(slot.timestampWritten.begin(), slot.timestampWritten.end(), false);

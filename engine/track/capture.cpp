@@ -213,7 +213,7 @@ private:
     // A file cut short stays cut: once a read fails, the rest are missing without trying the decoder.
     bool readRaw(cv::Mat& raw) {
         if (!camera_ && cut_) return false;
-        const bool read = capture_.isOpened() && capture_.read(raw) && !raw.empty() && asBgr(raw).size() == size_;
+        const bool read = capture_.isOpened() && capture_.read(raw) && !raw.empty();
         if (!read && !camera_) cut_ = true;
         return read;
     }
