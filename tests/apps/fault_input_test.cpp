@@ -14,6 +14,7 @@
 #include <opencv2/videoio.hpp>
 
 #include <fstream>
+#include <unistd.h>
 
 namespace {
 
@@ -32,7 +33,8 @@ constexpr int kHoldFrames = 2;
 class InputLoss : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        sceneDir_ = freshDirectory("fault-input-scene");
+        // One per process: ctest runs each test in its own, side by side.
+        sceneDir_ = freshDirectory("fault-input-scene-" + std::to_string(::getpid()));
         for (const fs::path& file : {kScenes / "table.obj", kData / "meshes" / "probulator_bunny.obj", kData / "hdr" / "probulator_uffizi.hdr"}) {
             fs::copy_file(file, sceneDir_ / file.filename());
         }
