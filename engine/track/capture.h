@@ -36,8 +36,8 @@ struct CapturedFrame {
     cv::Mat image;  // CV_8UC3, BGR; the left eye's of a stereo source
     uint64_t sequence = 0;  // 0, 1, 2, ... in the order the source delivered them
     std::chrono::steady_clock::time_point captureTime;  // when read() got the frame from the source
-    cv::Mat right;  // a stereo source's right eye (stereo_capture.h), the size of `image`; empty for a mono source
     std::string missing;  // non-empty: the source had no frame here (why); image is black
+    cv::Mat right;  // a stereo source's right eye (stereo_capture.h), the size of `image`; empty for a mono source
 };
 
 class CaptureSource {

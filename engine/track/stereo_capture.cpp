@@ -48,6 +48,9 @@ public:
         frame.right = std::move(right->image);
         frame.sequence = next_++;
         frame.captureTime = std::max(left->captureTime, right->captureTime);
+        // Either eye missing makes the pair missing: tracking and the passes need both.
+        frame.missing = !left->missing.empty() ? "left: " + left->missing
+                        : !right->missing.empty() ? "right: " + right->missing : std::string();
         return frame;
     }
 
