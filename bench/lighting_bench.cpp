@@ -15,6 +15,7 @@
 #include "engine/scene/shadow_caster.h"
 #include "engine/track/camera_projection.h"
 #include "engine/vk/one_shot.h"
+#include "passes/camera_state.h"
 #include "passes/mixed_reality_lighting.h"
 #include "passes/readback.h"
 
@@ -185,8 +186,8 @@ Figures measure(vk::Context& context, const Config& config) {
     passes::MixedRealityFrame frame;
     frame.lights = lights;
     frame.view = view;
-    frame.clipFromWorld = glm::mat4(track::projectionFromIntrinsics(k, int(width), int(height), view.nearPlane) *
-                                    view.cameraFromWorld);
+    frame.cameraState = passes::addCameraStateUpload(
+        graph, passes::fixedCamera(view.cameraFromWorld, track::projectionFromIntrinsics(k, int(width), int(height), view.nearPlane)));
     frame.shadowBudget = config.budget;
     frame.objectAmbient = glm::vec3(0.05f);
     std::vector<MeshBuffers> meshes;

@@ -9,6 +9,7 @@
 #include "engine/graph/execute.h"
 #include "engine/scene/shadow_caster.h"
 #include "engine/track/camera_projection.h"
+#include "passes/camera_state.h"
 #include "passes/shadow_mask.h"
 #include "passes/shadow_silhouette.h"
 #include "passes/shadow_volume_stencil.h"
@@ -141,6 +142,9 @@ Figures measure(vk::Context& context, const Config& config) {
     passes::ShadowMaskPass maskPass(context, kDepthStencil, kMask);
 
     GraphBuilder graph;
+    const ResourceRef cameraState = passes::addCameraStateUpload(
+        graph, passes::fixedCamera(view.cameraFromWorld,
+                                   track::projectionFromIntrinsics(k, int(config.width), int(config.height), view.nearPlane)));
     ImportDesc storage;
     storage.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     std::vector<ResourceRef> occluderRefs;
@@ -180,7 +184,7 @@ Figures measure(vk::Context& context, const Config& config) {
         const passes::PixelRect scissor = passes::lightScissor(view, light);
         scissorPixels += double(scissor.width) * scissor.height;
         const std::string name = "light" + std::to_string(l);
-        depth = stencil.add(graph, name, depth, volumes, clip, config.mode, scissor, true);
+        depth = stencil.add(graph, name, depth, volumes, cameraState, config.mode, scissor, true);
         masks.push_back(maskPass.add(graph, name, depth,
                                      graph.createImage("shadow_mask." + name, {kMask, config.width, config.height, 1, false})));
     }

@@ -1,6 +1,7 @@
 # One file per pass: what it reads, what it writes, what it records. Vulkan and GLM only.
 add_library(phantom_passes STATIC
   camera_format.cpp
+  camera_state.cpp
   camera_staging_ring.cpp
   camera_undistort.cpp
   camera_upload.cpp

@@ -5,17 +5,9 @@
 #include "engine/graph/builder.h"
 #include "engine/graph/execute.h"
 
-#include <glm/mat4x4.hpp>
-
-#include <functional>
 #include <optional>
 
 namespace phantom::passes {
-
-// The clip-from-model transform of a draw, asked for while the frame is recorded, so that a moving
-// camera needs no new graph. No value: the draw records nothing this frame (virtual content is
-// hidden while tracking is lost, never drawn at a stale or garbage pose).
-using LiveTransform = std::function<std::optional<glm::mat4>()>;
 
 // A colour target and the depth buffer it is tested against, after a pass wrote both.
 struct ColorDepth {

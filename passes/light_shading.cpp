@@ -36,6 +36,7 @@ std::vector<vk::Binding> shadingBindings() {
     std::vector<vk::Binding> bindings(4, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
     bindings.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
+    bindings.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT});
     return bindings;
 }
 
@@ -110,6 +111,7 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
         pass.read(in.surfaces.shadowMask, Access::SampledFragment);
         pass.read(gathered, Access::UniformGraphics);
         pass.read(listBuffer, Access::StorageReadGraphics);
+        pass.read(in.cameraState, Access::StorageReadGraphics);
         out.frame = pass.write(frame, Access::ColorAttachment, LoadOp::DontCare);
         if (intermediates) {
             const ImageDesc desc{kIntermediateFormat, frameSize.width, frameSize.height, 1, frameSize.perView};
@@ -122,7 +124,8 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
                         glm::vec4(in.objectAmbient, 0.0f), glm::uvec4(count, listOffset, 0, 0)};
         const VkPipeline pipeline = intermediates ? withIntermediates_.handle() : frameOnly_.handle();
         return [this, push, pipeline, d = in.cameraLinear.id, p = in.surfaces.position.id, n = in.surfaces.normal.id,
-                m = in.surfaces.shadowMask.id, g = gathered.id, listId = listBuffer.id](PassContext& ctx) {
+                m = in.surfaces.shadowMask.id, g = gathered.id, listId = listBuffer.id,
+                camera = in.cameraState.id](PassContext& ctx) {
             const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
             const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -133,6 +136,7 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
                 .image(3, sampled, ctx.view(m), read, sampler_.handle())
                 .buffer(4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, ctx.buffer(g))
                 .buffer(5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(listId))
+                .buffer(6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
             vkCmdDraw(ctx.cmd, 3, 1, 0, 0);

@@ -32,6 +32,7 @@ struct LightShadingInputs {
     graph::ResourceRef cameraLinear;
     LitSurfaceImages surfaces;  // depth unused
     graph::ResourceRef lights;  // storage buffer of GpuLight
+    graph::ResourceRef cameraState;  // passes/camera_state.h: while virtual content is hidden, the frame is D
     std::vector<ShadingLight> list;
     size_t listCapacity = 0;  // the list buffer's entries (at least the list's): fixed, so culling keeps the graph's structure
     glm::vec3 objectAmbient{0.0f};

@@ -28,13 +28,12 @@ struct LitMesh {
     glm::vec3 baseColor{1.0f};  // albedo of a virtual object; phantoms ignore it
 };
 
-// lit_surface.vert's push block: 128 bytes, the most every device must allow.
+// lit_surface.vert's push block; the view's clip-from-world comes from the camera state.
 struct LitSurfacePush {
-    glm::mat4 clipFromModel;
     glm::vec4 worldFromModelRows[3];
     glm::vec4 material;  // w: the surface kind (kLitPhantom, or kLitFirstObject + the object's index)
 };
-static_assert(sizeof(LitSurfacePush) == 128, "lit_surface push block");
+static_assert(sizeof(LitSurfacePush) == 64, "lit_surface push block");
 
 // The surface kind lit_surface.frag stores in the position's w (0 where nothing was drawn); the
 // shading pass finds an object's albedo by its index.
@@ -42,11 +41,10 @@ constexpr float kLitPhantom = 1.0f;
 constexpr float kLitFirstObject = 2.0f;
 
 inline void recordLitMeshes(const graph::PassContext& ctx, const vk::PipelineLayout& layout,
-                            const std::vector<LitMesh>& meshes, const glm::mat4& clipFromWorld, bool phantoms) {
+                            const std::vector<LitMesh>& meshes, bool phantoms) {
     for (size_t m = 0; m < meshes.size(); ++m) {
         const LitMesh& mesh = meshes[m];
         LitSurfacePush push{};
-        push.clipFromModel = clipFromWorld * mesh.worldFromModel;
         const glm::mat4 rows = glm::transpose(mesh.worldFromModel);
         for (int r = 0; r < 3; ++r) push.worldFromModelRows[r] = rows[r];
         push.material = glm::vec4(0.0f, 0.0f, 0.0f, phantoms ? kLitPhantom : kLitFirstObject + float(m));

@@ -31,27 +31,31 @@ void readMeshes(PassBuilder& pass, const std::vector<LitMesh>& meshes) {
 }  // namespace
 
 LitSurfacesPass::LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat)
-    : layout_(context, {}, sizeof(LitSurfacePush), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+    : layout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, sizeof(LitSurfacePush), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
               "lit_surfaces.layout"),
       pipeline_(context, layout_, surfaceDesc(depthStencilFormat, shadowMaskFormat), "lit_surfaces") {}
 
 LitSurfaceImages LitSurfacesPass::add(GraphBuilder& graph, const LitSurfaceImages& images,
                                       const std::vector<LitMesh>& phantoms, const std::vector<LitMesh>& objects,
-                                      const glm::mat4& clipFromWorld) {
+                                      ResourceRef cameraState) {
     LitSurfaceImages out;
     graph.addPass("lit_surfaces", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         readMeshes(pass, phantoms);
         readMeshes(pass, objects);
+        pass.read(cameraState, Access::StorageReadGraphics);
         ClearValue far{};
         far.depthStencil = {1.0f, 0};
         out.depthStencil = pass.write(images.depthStencil, Access::DepthStencilAttachment, LoadOp::Clear, far);
         out.position = pass.write(images.position, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         out.normal = pass.write(images.normal, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         out.shadowMask = pass.write(images.shadowMask, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
-        return [this, phantoms, objects, clipFromWorld](PassContext& ctx) {
+        return [this, phantoms, objects, camera = cameraState.id](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            recordLitMeshes(ctx, layout_, phantoms, clipFromWorld, true);
-            recordLitMeshes(ctx, layout_, objects, clipFromWorld, false);
+            vk::DescriptorPush()
+                .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
+                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+            recordLitMeshes(ctx, layout_, phantoms, true);
+            recordLitMeshes(ctx, layout_, objects, false);
         };
     });
     return out;

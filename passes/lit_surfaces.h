@@ -5,6 +5,8 @@
 //           position (RGBA32F: world xyz, w the kind: 0 nothing, 1 phantom, 2 + k virtual object
 //           k), normal (RGBA16F: unit world normal, 0 when undefined), the shadow mask (cleared to
 //           0: no light's bit set). The objects' albedos reach the shading pass by index, not per pixel.
+//   reads:  the meshes, the camera state (the view's clip-from-world; nothing drawn while virtual
+//           content is hidden)
 //   records: one draw per phantom, then one per object
 #pragma once
 
@@ -31,7 +33,7 @@ public:
     LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat);
 
     LitSurfaceImages add(graph::GraphBuilder& graph, const LitSurfaceImages& images, const std::vector<LitMesh>& phantoms,
-                         const std::vector<LitMesh>& objects, const glm::mat4& clipFromWorld);
+                         const std::vector<LitMesh>& objects, graph::ResourceRef cameraState);
 
 private:
     vk::PipelineLayout layout_;

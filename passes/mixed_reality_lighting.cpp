@@ -73,7 +73,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
                               image("surface_position", LitSurfacesPass::kPositionFormat),
                               image("surface_normal", LitSurfacesPass::kNormalFormat),
                               image("shadow_mask", ShadowMaskBitsPass::kMaskFormat)};
-    surfaces = surfaces_.add(graph, surfaces, frame.phantoms, frame.objects, frame.clipFromWorld);
+    surfaces = surfaces_.add(graph, surfaces, frame.phantoms, frame.objects, frame.cameraState);
 
     LightShadingInputs shading;
     uint32_t slot = 0;
@@ -91,7 +91,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
                                                    mode == StencilMode::ZFail));
             }
             const PixelRect scissor = out.culled[i] ? PixelRect{} : lightScissor(frame.view, light);
-            surfaces.depthStencil = stencil_.add(graph, name, surfaces.depthStencil, volumes, frame.clipFromWorld, mode,
+            surfaces.depthStencil = stencil_.add(graph, name, surfaces.depthStencil, volumes, frame.cameraState, mode,
                                                  scissor, true);
             surfaces.shadowMask = maskBits_.add(graph, name, surfaces.depthStencil, surfaces.shadowMask, scissor, slot);
             listed.maskSlot = slot++;
@@ -101,6 +101,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
     shading.cameraLinear = frame.cameraLinear;
     shading.surfaces = surfaces;
     shading.lights = frame.lightBuffer;
+    shading.cameraState = frame.cameraState;
     shading.objectAmbient = frame.objectAmbient;
     for (const LitMesh& object : frame.objects) shading.objectAlbedos.push_back(object.baseColor);
     shading.mode = frame.mode;

@@ -42,8 +42,10 @@ struct MixedRealityFrame {
     std::vector<LitMesh> phantoms;
     std::vector<LitMesh> objects;
     std::vector<LightingOccluder> occluders;
+    // The camera for the CPU's choices (culling, scissors, z-pass or z-fail): the pose known when the
+    // graph is built. The passes draw with the camera state's (passes/camera_state.h), written later.
     ShadowView view;
-    glm::mat4 clipFromWorld{1.0f};  // infinite far plane, the same as `view`
+    graph::ResourceRef cameraState;
     size_t shadowBudget = std::numeric_limits<size_t>::max();
     std::vector<bool> castsShadows;  // per light; empty: every light may; false ones light unshadowed
     std::vector<bool> gpuWritten;    // per light; empty: none. Records the GPU writes (fire groups): never culled

@@ -8,14 +8,13 @@ using namespace phantom::graph;
 
 namespace {
 
-struct Push {
-    glm::mat4 transform;
-    glm::vec4 unusedColor;  // positions.vert's push block is shared with flat_color.frag
+struct Push {  // scene_positions.vert's block
+    glm::mat4 worldFromModel;
 };
 
 vk::GraphicsPipelineDesc pipelineDesc(VkFormat depthFormat) {
     vk::GraphicsPipelineDesc desc;
-    desc.vertexShader = "positions.vert";
+    desc.vertexShader = "scene_positions.vert";
     desc.vertexInput = {4 * sizeof(float), {VK_FORMAT_R32G32B32A32_SFLOAT}};
     desc.depthFormat = depthFormat;
     desc.depthTest = desc.depthWrite = true;
@@ -25,24 +24,27 @@ vk::GraphicsPipelineDesc pipelineDesc(VkFormat depthFormat) {
 }  // namespace
 
 PhantomDepthPass::PhantomDepthPass(const vk::Context& context, VkFormat depthFormat)
-    : layout_(context, {}, sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "phantom_depth.layout"),
+    : layout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "phantom_depth.layout"),
       pipeline_(context, layout_, pipelineDesc(depthFormat), "phantom_depth") {}
 
-ResourceRef PhantomDepthPass::add(GraphBuilder& graph, ResourceRef depth, std::vector<PhantomMesh> phantoms) {
+ResourceRef PhantomDepthPass::add(GraphBuilder& graph, ResourceRef depth, std::vector<PhantomMesh> phantoms,
+                                  ResourceRef cameraState) {
     graph.addPass("phantom_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         for (const PhantomMesh& phantom : phantoms) {
             pass.read(phantom.positions, Access::VertexBuffer);
             if (phantom.indices) pass.read(*phantom.indices, Access::IndexBuffer);
         }
+        pass.read(cameraState, Access::StorageReadGraphics);
         ClearValue far{};
         far.depthStencil = {1.0f, 0};
         depth = pass.write(depth, Access::DepthStencilAttachment, LoadOp::Clear, far);
-        return [this, phantoms = std::move(phantoms)](PassContext& ctx) {
+        return [this, phantoms = std::move(phantoms), camera = cameraState.id](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vk::DescriptorPush()
+                .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
+                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             for (const PhantomMesh& phantom : phantoms) {
-                const std::optional<glm::mat4> now = phantom.transform();
-                if (!now) continue;
-                const Push push{*now, glm::vec4(0.0f)};
+                const Push push{phantom.worldFromModel};
                 vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
                 drawMesh(ctx, phantom.positions, phantom.indices, phantom.vertexCount, phantom.indexCount);
             }

@@ -1,14 +1,17 @@
 // The paper's phantom models: real objects' stand-ins drawn into depth only, so that the camera
 // image shows through them and they still hide the virtual objects behind them (a virtual person
 // inside a building is seen only through its doorways).
-//   reads:  each phantom's positions (vertex buffer) and indices
+//   reads:  each phantom's positions (vertex buffer) and indices, the camera state (its view's
+//           clip-from-world; nothing drawn while virtual content is hidden)
 //   writes: the scene depth (cleared to the far plane first)
-//   records: one depth-only draw per phantom, at this frame's transform (none while tracking is lost)
+//   records: one depth-only draw per phantom
 #pragma once
 
 #include "engine/graph/builder.h"
 #include "engine/vk/pipelines.h"
 #include "passes/draw_mesh.h"
+
+#include <glm/mat4x4.hpp>
 
 #include <vector>
 
@@ -19,13 +22,14 @@ struct PhantomMesh {
     std::optional<graph::ResourceRef> indices;
     uint32_t vertexCount = 0;
     uint32_t indexCount = 0;
-    LiveTransform transform;
+    glm::mat4 worldFromModel{1.0f};
 };
 
 class PhantomDepthPass {
 public:
     PhantomDepthPass(const vk::Context& context, VkFormat depthFormat);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef depth, std::vector<PhantomMesh> phantoms);
+    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef depth, std::vector<PhantomMesh> phantoms,
+                           graph::ResourceRef cameraState);
 
 private:
     vk::PipelineLayout layout_;

@@ -12,7 +12,7 @@ using namespace phantom::graph;
 namespace {
 
 struct Push {
-    glm::mat4 transform;
+    glm::mat4 worldFromModel;
     uint32_t bands;
     uint32_t coefficients;
 };
@@ -36,11 +36,13 @@ ReceiverShadowPass::ReceiverShadowPass(const vk::Context& context, VkFormat colo
     : depthFormat_(depthFormat),
       layout_(context,
               {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "receiver_shadow.layout"),
       pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat), "receiver_shadow") {}
 
-void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, ResourceRef lighting, uint32_t bands) const {
+void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, ResourceRef lighting, ResourceRef cameraState,
+                                 uint32_t bands) const {
     if (bands < 1 || bands > receiver.bakedBands) {
         throw std::invalid_argument("receiver lighting order " + std::to_string(bands) + " is outside 1.." +
                                     std::to_string(receiver.bakedBands));
@@ -49,43 +51,48 @@ void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, Re
     if (receiver.indices) pass.read(*receiver.indices, Access::IndexBuffer);
     pass.read(receiver.bake, Access::StorageReadGraphics);
     pass.read(lighting, Access::StorageReadGraphics);
+    pass.read(cameraState, Access::StorageReadGraphics);
 }
 
-void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, uint32_t lighting,
-                                const glm::mat4& transform, uint32_t bands) const {
+void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, uint32_t lighting, uint32_t cameraState,
+                                const glm::mat4& worldFromModel, uint32_t bands) const {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vk::DescriptorPush()
         .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake.id))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
+        .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(cameraState))
         .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-    const Push push{transform, bands, receiver.bakedBands * receiver.bakedBands};
+    const Push push{worldFromModel, bands, receiver.bakedBands * receiver.bakedBands};
     vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
     drawMesh(ctx, receiver.positions, receiver.indices, receiver.vertexCount, receiver.indexCount);
 }
 
 ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, const Receiver& receiver,
-                                    ResourceRef lighting, const glm::mat4& transform, uint32_t bands) {
-    if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument("receiver_shadow: a pass with depth is added with addLive");
+                                    ResourceRef lighting, const glm::mat4& worldFromModel, ResourceRef cameraState,
+                                    uint32_t bands) {
+    if (depthFormat_ != VK_FORMAT_UNDEFINED) {
+        throw std::invalid_argument("receiver_shadow: a pass with depth is added with addDepthTested");
+    }
     graph.addPass("receiver_shadow", QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        declare(pass, receiver, lighting, bands);
+        declare(pass, receiver, lighting, cameraState, bands);
         target = pass.write(target, Access::ColorAttachment);
-        return [this, receiver, lighting = lighting.id, transform, bands](PassContext& ctx) {
-            record(ctx, receiver, lighting, transform, bands);
+        return [this, receiver, lighting = lighting.id, camera = cameraState.id, worldFromModel, bands](PassContext& ctx) {
+            record(ctx, receiver, lighting, camera, worldFromModel, bands);
         };
     });
     return target;
 }
 
-ColorDepth ReceiverShadowPass::addLive(GraphBuilder& graph, ColorDepth target, const Receiver& receiver,
-                                       ResourceRef lighting, LiveTransform transform, uint32_t bands,
-                                       const std::string& name) {
+ColorDepth ReceiverShadowPass::addDepthTested(GraphBuilder& graph, ColorDepth target, const Receiver& receiver,
+                                              ResourceRef lighting, const glm::mat4& worldFromModel,
+                                              ResourceRef cameraState, uint32_t bands, const std::string& name) {
     if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        declare(pass, receiver, lighting, bands);
+        declare(pass, receiver, lighting, cameraState, bands);
         target.color = pass.write(target.color, Access::ColorAttachment);
         pass.read(target.depth, Access::DepthRead);
-        return [this, receiver, lighting = lighting.id, transform = std::move(transform), bands](PassContext& ctx) {
-            if (const std::optional<glm::mat4> now = transform()) record(ctx, receiver, lighting, *now, bands);
+        return [this, receiver, lighting = lighting.id, camera = cameraState.id, worldFromModel, bands](PassContext& ctx) {
+            record(ctx, receiver, lighting, camera, worldFromModel, bands);
         };
     });
     return target;

@@ -2,7 +2,8 @@
 // (a real surface's phantom) are multiplied by the interpolated ratio of its irradiance with the
 // virtual object to without it, under the current probe.
 //   reads:  receiver positions (vertex buffer), indices, the receiver bake (storage buffer),
-//           the probe's SH coefficients (storage buffer)
+//           the probe's SH coefficients (storage buffer), the camera state (the view's
+//           clip-from-world; nothing drawn while virtual content is hidden)
 //   writes: the colour target, by multiplicative blending (destination x ratio); when made with a
 //           depth format it tests (read-only) against the phantoms' depth, so a real object in
 //           front of the receiver keeps its pixels
@@ -32,16 +33,18 @@ class ReceiverShadowPass {
 public:
     ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat = VK_FORMAT_UNDEFINED);
     graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
-                           graph::ResourceRef lighting, const glm::mat4& transform, uint32_t bands);
-    // Tested against the phantoms' depth, with this frame's transform asked for while recording
-    // (nothing drawn without one).
-    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const Receiver& receiver, graph::ResourceRef lighting,
-                       LiveTransform transform, uint32_t bands, const std::string& name);
+                           graph::ResourceRef lighting, const glm::mat4& worldFromModel, graph::ResourceRef cameraState,
+                           uint32_t bands);
+    // Tested against the phantoms' depth.
+    ColorDepth addDepthTested(graph::GraphBuilder& graph, ColorDepth target, const Receiver& receiver,
+                              graph::ResourceRef lighting, const glm::mat4& worldFromModel, graph::ResourceRef cameraState,
+                              uint32_t bands, const std::string& name);
 
 private:
-    void declare(graph::PassBuilder& pass, const Receiver& receiver, graph::ResourceRef lighting, uint32_t bands) const;
-    void record(const graph::PassContext& ctx, const Receiver& receiver, uint32_t lighting, const glm::mat4& transform,
-                uint32_t bands) const;
+    void declare(graph::PassBuilder& pass, const Receiver& receiver, graph::ResourceRef lighting,
+                 graph::ResourceRef cameraState, uint32_t bands) const;
+    void record(const graph::PassContext& ctx, const Receiver& receiver, uint32_t lighting, uint32_t cameraState,
+                const glm::mat4& worldFromModel, uint32_t bands) const;
 
     VkFormat depthFormat_;
     vk::PipelineLayout layout_;

@@ -13,7 +13,7 @@ using namespace phantom::graph;
 namespace {
 
 struct Push {
-    glm::mat4 transform;
+    glm::mat4 worldFromModel;
     glm::vec4 albedo;
     uint32_t bands;
     uint32_t stride;
@@ -38,6 +38,7 @@ ShVertexLightingPass::ShVertexLightingPass(const vk::Context& context, VkFormat 
     : depthFormat_(depthFormat),
       layout_(context,
               {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "sh_vertex_lighting.layout"),
       pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat, topology), "sh_vertex_lighting") {}
@@ -49,54 +50,57 @@ void ShVertexLightingPass::checkBands(const ShObject& object, const ShDraw& draw
     }
 }
 
-void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, uint32_t lighting, const ShDraw& draw,
-                                  const glm::mat4& transform) const {
+void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, uint32_t lighting,
+                                  uint32_t cameraState, const ShDraw& draw) const {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vk::DescriptorPush()
         .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer.id))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
+        .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(cameraState))
         .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-    const Push push{transform, glm::vec4(draw.albedo, 1.0f), draw.bands, object.transferStride};
+    const Push push{draw.worldFromModel, glm::vec4(draw.albedo, 1.0f), draw.bands, object.transferStride};
     vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
     drawMesh(ctx, object.positions, object.indices, object.vertexCount, object.indexCount);
 }
 
 namespace {
 
-void declareInputs(PassBuilder& pass, const ShObject& object, ResourceRef lighting) {
+void declareInputs(PassBuilder& pass, const ShObject& object, ResourceRef lighting, ResourceRef cameraState) {
     pass.read(object.positions, Access::VertexBuffer);
     if (object.indices) pass.read(*object.indices, Access::IndexBuffer);
     pass.read(object.transfer, Access::StorageReadGraphics);
     pass.read(lighting, Access::StorageReadGraphics);
+    pass.read(cameraState, Access::StorageReadGraphics);
 }
 
 }  // namespace
 
 ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, const ShObject& object,
-                                      ResourceRef lighting, const ShDraw& draw, LoadOp load, const std::string& name) {
+                                      ResourceRef lighting, const ShDraw& draw, ResourceRef cameraState, LoadOp load,
+                                      const std::string& name) {
     checkBands(object, draw);
-    if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": a pass with depth is added with addLive");
+    if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": a pass with depth is added with addDepthTested");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        declareInputs(pass, object, lighting);
+        declareInputs(pass, object, lighting, cameraState);
         target = pass.write(target, Access::ColorAttachment, load, ClearValue{{0, 0, 0, 1}});
-        return [this, object, lighting = lighting.id, draw](PassContext& ctx) {
-            record(ctx, object, lighting, draw, draw.transform);
+        return [this, object, lighting = lighting.id, camera = cameraState.id, draw](PassContext& ctx) {
+            record(ctx, object, lighting, camera, draw);
         };
     });
     return target;
 }
 
-ColorDepth ShVertexLightingPass::addLive(GraphBuilder& graph, ColorDepth target, const ShObject& object,
-                                         ResourceRef lighting, const ShDraw& draw, LiveTransform transform,
-                                         const std::string& name) {
+ColorDepth ShVertexLightingPass::addDepthTested(GraphBuilder& graph, ColorDepth target, const ShObject& object,
+                                                ResourceRef lighting, const ShDraw& draw, ResourceRef cameraState,
+                                                const std::string& name) {
     checkBands(object, draw);
     if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
-        declareInputs(pass, object, lighting);
+        declareInputs(pass, object, lighting, cameraState);
         target.color = pass.write(target.color, Access::ColorAttachment);
         target.depth = pass.write(target.depth, Access::DepthStencilAttachment);
-        return [this, object, lighting = lighting.id, draw, transform = std::move(transform)](PassContext& ctx) {
-            if (const std::optional<glm::mat4> now = transform()) record(ctx, object, lighting, draw, *now);
+        return [this, object, lighting = lighting.id, camera = cameraState.id, draw](PassContext& ctx) {
+            record(ctx, object, lighting, camera, draw);
         };
     });
     return target;

@@ -2,7 +2,8 @@
 // in the vertex stage, irradiance = transfer . lighting per channel; radiance = albedo / pi x that.
 //   reads:  positions (vertex buffer), indices (index buffer, optional), the object's transfer
 //           (storage buffer, from phantom-bake), the probe's SH coefficients (storage buffer, rgb in
-//           vec4 per coefficient)
+//           vec4 per coefficient), the camera state (the view's clip-from-world; nothing drawn
+//           while virtual content is hidden)
 //   writes: the colour target, and the depth buffer it tests against when made with a depth format
 //   records: one draw per object, with the lighting order pushed as a constant (any order up to the
 //           baked one: the speed/accuracy knob)
@@ -29,7 +30,7 @@ struct ShObject {
 };
 
 struct ShDraw {
-    glm::mat4 transform{1.0f};
+    glm::mat4 worldFromModel{1.0f};  // a scene constant; the view comes from the camera state
     glm::vec3 albedo{1.0f};
     uint32_t bands = 3;  // lighting order used now, at most the baked one
 };
@@ -39,16 +40,16 @@ public:
     ShVertexLightingPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
                          VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
     graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const ShObject& object,
-                           graph::ResourceRef lighting, const ShDraw& draw,
+                           graph::ResourceRef lighting, const ShDraw& draw, graph::ResourceRef cameraState,
                            graph::LoadOp load = graph::LoadOp::Load, const std::string& name = "sh_vertex_lighting");
-    // Drawn depth-tested against `depth` (the phantoms' depth: real objects hide virtual ones),
-    // with this frame's transform asked for while recording; `draw.transform` is unused.
-    ColorDepth addLive(graph::GraphBuilder& graph, ColorDepth target, const ShObject& object, graph::ResourceRef lighting,
-                       const ShDraw& draw, LiveTransform transform, const std::string& name);
+    // Drawn depth-tested against `depth` (the phantoms' depth: real objects hide virtual ones).
+    ColorDepth addDepthTested(graph::GraphBuilder& graph, ColorDepth target, const ShObject& object,
+                              graph::ResourceRef lighting, const ShDraw& draw, graph::ResourceRef cameraState,
+                              const std::string& name);
 
 private:
-    void record(const graph::PassContext& ctx, const ShObject& object, uint32_t lighting, const ShDraw& draw,
-                const glm::mat4& transform) const;
+    void record(const graph::PassContext& ctx, const ShObject& object, uint32_t lighting, uint32_t cameraState,
+                const ShDraw& draw) const;
     static void checkBands(const ShObject& object, const ShDraw& draw);
 
     VkFormat depthFormat_;

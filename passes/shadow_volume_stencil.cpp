@@ -10,11 +10,6 @@ using namespace phantom::graph;
 
 namespace {
 
-struct Push {  // positions.vert's block
-    glm::mat4 transform;
-    glm::vec4 color;
-};
-
 bool supportsDepthClamp(const vk::Context& context) {
     VkPhysicalDeviceFeatures features;
     vkGetPhysicalDeviceFeatures(context.physicalDevice(), &features);
@@ -23,7 +18,7 @@ bool supportsDepthClamp(const vk::Context& context) {
 
 vk::GraphicsPipelineDesc volumeDesc(VkFormat format, StencilMode mode, bool depthClamp) {
     vk::GraphicsPipelineDesc desc;
-    desc.vertexShader = "positions.vert";
+    desc.vertexShader = "shadow_volume.vert";
     desc.vertexInput = {sizeof(glm::vec4), {VK_FORMAT_R32G32B32A32_SFLOAT}};
     desc.depthTest = true;
     desc.depthWrite = false;
@@ -48,31 +43,33 @@ vk::GraphicsPipelineDesc volumeDesc(VkFormat format, StencilMode mode, bool dept
 
 ShadowVolumeStencilPass::ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat)
     : depthClamp_(supportsDepthClamp(context)),
-      layout_(context, {}, sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "shadow_volume_stencil.layout"),
+      layout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, 0, 0, "shadow_volume_stencil.layout"),
       zPass_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZPass, false), "shadow_volume_zpass"),
       zFail_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZFail, depthClamp_), "shadow_volume_zfail") {}
 
 ResourceRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil,
-                                         std::span<const ShadowVolume> volumes, const glm::mat4& clipFromWorld,
+                                         std::span<const ShadowVolume> volumes, ResourceRef cameraState,
                                          StencilMode mode, const PixelRect& scissor, bool clearStencil) {
     graph.addPass("shadow_volume_stencil." + name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         for (const ShadowVolume& volume : volumes) {
             pass.read(volume.vertices, Access::VertexBuffer);
             pass.read(volume.drawCommand, Access::IndirectBuffer);
         }
+        pass.read(cameraState, Access::StorageReadGraphics);
         ClearValue clear{};
         clear.depthStencil = {1.0f, 0};
         depthStencil = pass.write(depthStencil, Access::DepthReadStencilWrite,
                                   clearStencil ? LoadOp::Clear : LoadOp::Load, clear);
         std::vector<ShadowVolume> drawn(volumes.begin(), volumes.end());
         const VkPipeline pipeline = mode == StencilMode::ZPass ? zPass_.handle() : zFail_.handle();
-        return [this, drawn, pipeline, clipFromWorld, scissor](PassContext& ctx) {
+        return [this, drawn, pipeline, camera = cameraState.id, scissor](PassContext& ctx) {
             if (scissor.empty()) return;
             const VkRect2D rect{{scissor.x, scissor.y}, {scissor.width, scissor.height}};
             vkCmdSetScissor(ctx.cmd, 0, 1, &rect);
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            const Push push{clipFromWorld, glm::vec4(0.0f)};
-            vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+            vk::DescriptorPush()
+                .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
+                .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             for (const ShadowVolume& volume : drawn) {
                 const VkBuffer vertices = ctx.buffer(volume.vertices.id);
                 const VkDeviceSize offset = 0;

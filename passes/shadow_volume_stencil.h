@@ -28,10 +28,11 @@ class ShadowVolumeStencilPass {
 public:
     ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat);
 
-    // `clipFromWorld`: the camera's projection (infinite far plane) times its view matrix, the same
-    // transform the scene depth was drawn with. An empty scissor draws nothing.
+    // `cameraState` (passes/camera_state.h): the view's clip-from-world (infinite far plane), the
+    // same the scene depth was drawn with; nothing drawn while virtual content is hidden. An empty
+    // scissor draws nothing.
     graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
-                           std::span<const ShadowVolume> volumes, const glm::mat4& clipFromWorld, StencilMode mode,
+                           std::span<const ShadowVolume> volumes, graph::ResourceRef cameraState, StencilMode mode,
                            const PixelRect& scissor, bool clearStencil);
 
     bool depthClamped() const { return depthClamp_; }

@@ -3,7 +3,6 @@
 // for the nearest phantom or virtual object: world position with the surface kind, the unit world
 // normal; and zero into the shadow mask, which the shadow passes then fill.
 layout(push_constant) uniform Push {
-    mat4 clipFromModel;
     vec4 worldFromModelRows[3];
     vec4 material;  // w: kind (1 phantom, 2 + k virtual object k)
 } push;

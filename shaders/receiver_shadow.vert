@@ -2,6 +2,10 @@
 // The phantom shadow of a virtual object on a real surface (a receiver baked by phantom-bake):
 // per vertex, the ratio of the receiver's irradiance with the object to without it under the
 // current probe, clamped to [0, 1]; the fragment stage multiplies the camera pixels by it.
+#extension GL_GOOGLE_include_directive : require
+#define CAMERA_STATE_BINDING 2
+#include "camera_state.glsl"
+
 layout(location = 0) in vec4 position;
 
 layout(set = 0, binding = 0, std430) readonly buffer Receiver {
@@ -12,7 +16,7 @@ layout(set = 0, binding = 1, std430) readonly buffer Lighting {
 };
 
 layout(push_constant) uniform Push {
-    mat4 transform;
+    mat4 worldFromModel;
     uint bands;
     uint coefficients;  // baked coefficients per transfer vector
 } push;
@@ -20,7 +24,7 @@ layout(push_constant) uniform Push {
 layout(location = 0) out vec3 ratio;
 
 void main() {
-    gl_Position = push.transform * position;
+    gl_Position = clipFromWorldOrHidden(push.worldFromModel * position);
     // The receiver is itself in the phantoms' depth, drawn by another shader; nothing makes the two
     // round alike, so pull it towards the camera by 2e-6 in depth (about 30 float steps near 1, or
     // 0.1 mm at 1 m with a 2 cm near plane) before the LESS_OR_EQUAL test.

@@ -5,6 +5,8 @@
 // per channel, evaluated here in the vertex stage. `bands` may be below the baked order (a
 // speed/accuracy knob): only the first bands^2 coefficients are used.
 #include "constants.glsl"
+#define CAMERA_STATE_BINDING 2
+#include "camera_state.glsl"
 
 layout(location = 0) in vec4 position;
 
@@ -16,7 +18,7 @@ layout(set = 0, binding = 1, std430) readonly buffer Lighting {
 };
 
 layout(push_constant) uniform Push {
-    mat4 transform;
+    mat4 worldFromModel;
     vec4 albedo;
     uint bands;
     uint stride;  // floats per vertex in the transfer buffer
@@ -25,7 +27,7 @@ layout(push_constant) uniform Push {
 layout(location = 0) out vec3 radiance;
 
 void main() {
-    gl_Position = push.transform * position;
+    gl_Position = clipFromWorldOrHidden(push.worldFromModel * position);
     gl_PointSize = 1.0;
     vec3 irradiance = vec3(0.0);
     const uint base = uint(gl_VertexIndex) * push.stride;

@@ -5,6 +5,7 @@
 #include "apps/phantom-conformance/cases.h"
 #include "engine/sh/probe_io.h"
 #include "engine/vk/pipelines.h"
+#include "passes/camera_state.h"
 #include "passes/readback.h"
 #include "passes/receiver_shadow.h"
 
@@ -85,7 +86,9 @@ CaseResult runReceiverShadowAttenuation(vk::Context& context) {
     graph.addPass("camera", QueueClass::Graphics, false, [&](PassBuilder& p) {
         image = p.write(image, Access::ColorAttachment, LoadOp::Clear, ClearValue{{kCamera.r, kCamera.g, kCamera.b, 1.0f}});
     });
-    image = pass.add(graph, image, receiver, lightingRef, glm::mat4(1.0f), 3);
+    // Positions are clip coordinates already: an identity camera.
+    const ResourceRef cameraState = passes::addCameraStateUpload(graph, passes::fixedCamera(glm::dmat4(1.0), glm::dmat4(1.0)));
+    image = pass.add(graph, image, receiver, lightingRef, glm::mat4(1.0f), cameraState, 3);
     graph.markOutput(passes::addReadback(graph, "readback", image, readbackRef));
     runOneFrame(context, graph.take(), [&](Executor& executor) {
         executor.bindBuffer(receiver.positions.id, positionBuffer.handle());

@@ -6,6 +6,7 @@
 #include "engine/bake/transfer_bake.h"
 #include "engine/sh/lighting_order.h"
 #include "engine/sh/probe_io.h"
+#include "passes/camera_state.h"
 #include "passes/readback.h"
 #include "passes/sh_vertex_lighting.h"
 
@@ -75,10 +76,12 @@ CaseResult runShVertexLightingBunny(vk::Context& context) {
     const ResourceRef fullRef = graph.importBuffer("read_full", imageBytes, readbackImport());
     const ResourceRef lowRef = graph.importBuffer("read_low", imageBytes, readbackImport());
     const ImageDesc targetDesc{kFloatTarget, kGridWidth, height, 1, false};
+    // The points are clip coordinates already: an identity camera.
+    const ResourceRef cameraState = passes::addCameraStateUpload(graph, passes::fixedCamera(glm::dmat4(1.0), glm::dmat4(1.0)));
     ResourceRef full = pass.add(graph, graph.createImage("full", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 3},
-                                LoadOp::Clear, "sh_lighting_order3");
+                                cameraState, LoadOp::Clear, "sh_lighting_order3");
     ResourceRef low = pass.add(graph, graph.createImage("low", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 2},
-                               LoadOp::Clear, "sh_lighting_order2");
+                               cameraState, LoadOp::Clear, "sh_lighting_order2");
     graph.markOutput(passes::addReadback(graph, "read_full", full, fullRef));
     graph.markOutput(passes::addReadback(graph, "read_low", low, lowRef));
     runOneFrame(context, graph.take(), [&](Executor& executor) {

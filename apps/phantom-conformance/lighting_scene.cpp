@@ -153,7 +153,7 @@ LightingRun renderLighting(vk::Context& context, const LightingCaseScene& s) {
     passes::MixedRealityFrame frame;
     frame.lights = s.lights;
     frame.view = shadowView(s.camera);
-    frame.clipFromWorld = clipFromWorld(s.camera);
+    frame.cameraState = passes::addCameraStateUpload(graph, cameraStateOf(s.camera));
     frame.shadowBudget = s.shadowBudget;
     frame.objectAmbient = s.objectAmbient;
     frame.mode = s.mode;

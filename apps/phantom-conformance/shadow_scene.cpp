@@ -60,11 +60,22 @@ VkFormat depthStencilFormat(const vk::Context& context) {
     throw std::runtime_error("no depth-stencil format on this device");
 }
 
-glm::mat4 clipFromWorld(const ShadowCamera& camera) {
+namespace {
+
+glm::dmat4 projectionOf(const ShadowCamera& camera) {
     const double c[2] = {(camera.width - 1) / 2.0, (camera.height - 1) / 2.0};
     const cv::Matx33d k(camera.focal, 0, c[0], 0, camera.focal, c[1], 0, 0, 1);
-    const glm::dmat4 projection = track::projectionFromIntrinsics(k, int(camera.width), int(camera.height), camera.nearPlane);
-    return glm::mat4(projection * cameraFromWorld(camera));
+    return track::projectionFromIntrinsics(k, int(camera.width), int(camera.height), camera.nearPlane);
+}
+
+}  // namespace
+
+glm::mat4 clipFromWorld(const ShadowCamera& camera) {
+    return glm::mat4(projectionOf(camera) * cameraFromWorld(camera));
+}
+
+passes::CameraState cameraStateOf(const ShadowCamera& camera) {
+    return passes::fixedCamera(cameraFromWorld(camera), projectionOf(camera));
 }
 
 scene::Mesh floorMesh(float halfExtent) {
@@ -156,6 +167,7 @@ ShadowMaskRun renderShadowMasks(vk::Context& context, const ShadowScene& sceneDe
     for (size_t l = 0; l < readbacks.size(); ++l) {
         readbackRefs.push_back(graph.importBuffer("shadow_mask_readback" + std::to_string(l), readbacks[l].size(), readbackImport()));
     }
+    const ResourceRef cameraState = passes::addCameraStateUpload(graph, cameraStateOf(sceneDesc.camera));
     ResourceRef depth = graph.createImage("scene_depth_stencil", {format, width, height, 1, false});
     graph.addPass("scene_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         pass.read(triangleRef, Access::VertexBuffer);
@@ -184,7 +196,7 @@ ShadowMaskRun renderShadowMasks(vk::Context& context, const ShadowScene& sceneDe
         }
         const std::string name = "light" + std::to_string(l);
         run.scissors.push_back(passes::lightScissor(view, light));
-        depth = stencil.add(graph, name, depth, volumes, clip, mode, run.scissors.back(), true);
+        depth = stencil.add(graph, name, depth, volumes, cameraState, mode, run.scissors.back(), true);
         ResourceRef mask = graph.createImage("shadow_mask." + name, {kMaskFormat, width, height, 1, false});
         mask = maskPass.add(graph, name, depth, mask);
         graph.markOutput(passes::addReadback(graph, "copy_shadow_mask." + name, mask, readbackRefs[l]));

@@ -5,6 +5,7 @@
 
 #include "apps/phantom-conformance/conformance_case.h"
 #include "engine/scene/mesh.h"
+#include "passes/camera_state.h"
 #include "passes/shadow_volume_choice.h"
 
 #include <glm/glm.hpp>
@@ -35,6 +36,8 @@ scene::Mesh boxMesh(const glm::vec3& lo, const glm::vec3& hi);  // closed, wound
 passes::ShadowView shadowView(const ShadowCamera& camera);
 // The camera's projection (infinite far plane) times its view matrix.
 glm::mat4 clipFromWorld(const ShadowCamera& camera);
+// The camera as the scene passes read it (passes/camera_state.h).
+passes::CameraState cameraStateOf(const ShadowCamera& camera);
 // The first depth-stencil format the device renders to; throws std::runtime_error when none.
 VkFormat depthStencilFormat(const vk::Context& context);
 

@@ -58,8 +58,9 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
       width_(static_cast<uint32_t>(assets.calibration.width)),
       height_(static_cast<uint32_t>(assets.calibration.height)),
       bands_(assets.bands),
-      projection_(glm::mat4(track::projectionFromIntrinsics(assets.calibration.cameraMatrix, assets.calibration.width,
-                                                            assets.calibration.height, assets.nearPlane))),
+      projection_(track::projectionFromIntrinsics(assets.calibration.cameraMatrix, assets.calibration.width,
+                                                  assets.calibration.height, assets.nearPlane)),
+      cameraStates_(context, framesInFlight),
       camera_(context, width_, height_, framesInFlight, passes::PixelLayout::BGR8),
       undistort_(undistortFor(context, assets)),
       background_(context, kLinearFormat, 0, "camera_background"),
@@ -146,13 +147,6 @@ passes::LitMesh SceneFrame::litMesh(GraphBuilder& graph, const std::string& name
     return lit;
 }
 
-passes::LiveTransform SceneFrame::transformOf(const glm::mat4& worldFromModel) const {
-    return [this, worldFromModel]() -> std::optional<glm::mat4> {
-        if (!viewFromWorld_) return std::nullopt;
-        return projection_ * *viewFromWorld_ * worldFromModel;
-    };
-}
-
 ResourceRef SceneFrame::importStatic(GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
                                      VkBufferUsageFlags usage) {
     ImportDesc desc;
@@ -165,13 +159,14 @@ ResourceRef SceneFrame::importStatic(GraphBuilder& graph, const std::string& nam
 GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
     GraphBuilder graph;
     staticImports_.clear();
-    viewFromWorld_ = state.viewFromWorld ? std::optional<glm::mat4>(glm::mat4(*state.viewFromWorld)) : std::nullopt;
+    if (state.viewFromWorld) choiceView_ = *state.viewFromWorld;
     const ResourceRef outputRef = outputs_.importOutput(graph);
     const ResourceRef readbackRef = outputs_.importReadback(graph);
+    cameraStateRef_ = cameraStates_.import(graph);
 
     const ResourceRef camera = camera_.add(graph);
     ResourceRef out;
-    if (!state.viewFromWorld || (!lighting_ && !environmentDrawsOnCamera())) {
+    if (!lighting_ && !environmentDrawsOnCamera()) {
         out = addRealWorld(graph, camera, outputRef, true);
     } else {
         // The virtual lights' composite samples the camera image itself unless something drew on it
@@ -208,11 +203,11 @@ ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
             const std::string name = "phantom" + std::to_string(i);
             phantoms.push_back({importStatic(graph, name + ".positions", mesh.positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT),
                                 importStatic(graph, name + ".indices", mesh.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT),
-                                mesh.vertexCount, mesh.indexCount, transformOf(mesh.worldFromModel)});
+                                mesh.vertexCount, mesh.indexCount, mesh.worldFromModel});
         }
         passes::ColorDepth target{
             frame, phantomDepth_.add(graph, graph.createImage("scene_depth", {kDepthFormat, width_, height_, 1, false}),
-                                     phantoms)};
+                                     phantoms, cameraStateRef_)};
         for (size_t i = 0; i < receivers_.size(); ++i) {
             const GpuReceiver& r = receivers_[i];
             const passes::PhantomMesh& mesh = phantoms[r.phantom];
@@ -225,8 +220,8 @@ ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
             receiver.bakedBands = r.bakedBands;
             const ResourceRef lighting = importStatic(graph, "receiver" + std::to_string(i) + ".lighting", r.lighting,
                                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-            target = receiverShadow_.addLive(graph, target, receiver, lighting, mesh.transform, static_cast<uint32_t>(bands_),
-                                             "receiver_shadow." + std::to_string(i));
+            target = receiverShadow_.addDepthTested(graph, target, receiver, lighting, mesh.worldFromModel, cameraStateRef_,
+                                                    static_cast<uint32_t>(bands_), "receiver_shadow." + std::to_string(i));
         }
         for (size_t i = 0; i < objects_.size() && !lighting_; ++i) {
             const GpuObject& o = objects_[i];
@@ -241,9 +236,9 @@ ResourceRef SceneFrame::addEnvironment(GraphBuilder& graph, ResourceRef frame) {
             object.transferStride = o.stride;
             object.bakedBands = o.bakedBands;
             const ResourceRef lighting = importStatic(graph, name + ".lighting", o.lighting, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-            const passes::ShDraw draw{glm::mat4(1.0f), o.albedo, static_cast<uint32_t>(bands_)};
-            target = shLighting_.addLive(graph, target, object, lighting, draw, transformOf(o.mesh.worldFromModel),
-                                         "sh_vertex_lighting." + std::to_string(i));
+            const passes::ShDraw draw{o.mesh.worldFromModel, o.albedo, static_cast<uint32_t>(bands_)};
+            target = shLighting_.addDepthTested(graph, target, object, lighting, draw, cameraStateRef_,
+                                                "sh_vertex_lighting." + std::to_string(i));
         }
         frame = target.color;
     }
@@ -304,8 +299,8 @@ ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameSt
         }
     }
     const cv::Matx33d& k = assets_.calibration.cameraMatrix;
-    mr.view = {k(0, 0), k(1, 1), k(0, 2), k(1, 2), width_, height_, assets_.nearPlane, *state.viewFromWorld};
-    mr.clipFromWorld = projection_ * glm::mat4(*state.viewFromWorld);
+    mr.view = {k(0, 0), k(1, 1), k(0, 2), k(1, 2), width_, height_, assets_.nearPlane, choiceView_};
+    mr.cameraState = cameraStateRef_;
     if (assets_.shadowBudget) mr.shadowBudget = *assets_.shadowBudget;
     mr.forcedVolumes = assets_.forcedVolumes;
     mr.focus = phantoms_.empty() ? glm::vec3(0.0f) : glm::vec3((lo + hi) * 0.5);
@@ -319,12 +314,24 @@ ResourceRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameSt
 void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, const SceneFrameState& state) {
     camera_.write(slot, bgr.data, bgr.step);
     camera_.bind(executor, slot);
-    if (lighting_ && state.viewFromWorld) {
+    cameraStates_.bind(executor, slot);
+    if (lighting_) {
         std::memcpy(lightBuffers_[slot].mapped(), state.lights.data(), state.lights.size() * sizeof(passes::GpuLight));
         executor.bindBuffer(lightBufferId_, lightBuffers_[slot].handle());
     }
     for (const StaticImport& import : staticImports_) executor.bindBuffer(import.id, import.buffer);
     outputs_.bind(executor, slot);
+}
+
+void SceneFrame::latch(uint32_t slot, const LatchedPose& pose) {
+    passes::CameraState state;
+    state.viewCount = 1;
+    state.views[0] = {pose.viewFromWorld.value_or(choiceView_), projection_};
+    state.views[1] = state.views[0];
+    state.seconds = pose.seconds;
+    state.visibility = pose.viewFromWorld ? pose.visibility : passes::CameraVisibility::Lost;
+    state.poseSequence = static_cast<uint32_t>(pose.poseSequence);
+    cameraStates_.write(slot, state);
 }
 
 const uint8_t* SceneFrame::readback(uint32_t slot) const {

@@ -4,7 +4,9 @@
 // draws on it; the phantoms into depth; the receivers' phantom shadows multiplied into the camera
 // pixels they cover where no phantom is in front; the virtual objects, SH-lit per vertex and
 // depth-tested against the phantoms; the linear frame encoded into the sRGB output and read back.
-// The camera pose of the frame is set before it is submitted: the graph never changes with it.
+// Every scene pass reads the camera from the frame slot's camera state (passes/camera_state.h),
+// written by latch() after the frame is recorded and just before it is submitted, from the newest
+// pose: the graph is the same whether tracking holds, is held or is lost.
 #pragma once
 
 #include "apps/phantom-hmd/output_slots.h"
@@ -12,6 +14,7 @@
 #include "engine/graph/execute.h"
 #include "engine/vk/resources.h"
 #include "passes/camera_upload.h"
+#include "passes/camera_state.h"
 #include "passes/camera_undistort.h"
 #include "passes/fire_groups.h"
 #include "passes/fire_light_placement.h"
@@ -30,11 +33,22 @@
 
 namespace phantom::apps {
 
-// What changes from frame to frame.
+// What changes from frame to frame and is known when the graph is built.
 struct SceneFrameState {
-    std::optional<glm::dmat4> viewFromWorld;  // no value: tracking lost, virtual content hidden
+    // The newest pose when the graph is built, for the CPU's choices (lights culled, their scissors,
+    // z-pass or z-fail); no value: none yet or lost (the last one known is used). The passes draw
+    // with the pose latched later.
+    std::optional<glm::dmat4> viewFromWorld;
     std::vector<passes::GpuLight> lights;     // the scene's lights placed for this frame (assets order)
     double seconds = 0;                       // the fires' clock
+};
+
+// The pose latched into a frame slot's camera state just before submit.
+struct LatchedPose {
+    std::optional<glm::dmat4> viewFromWorld;  // no value: virtual content hidden
+    passes::CameraVisibility visibility = passes::CameraVisibility::Lost;
+    uint64_t poseSequence = 0;
+    double seconds = 0;
 };
 
 class SceneFrame {
@@ -42,11 +56,16 @@ public:
     SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t framesInFlight);
 
     // The frame's graph for `state`: rebuilt every frame (Executor::updateGraph recompiles only
-    // when its structure changed: tracking lost or found, a light switching z-pass and z-fail).
+    // when its structure changed: a light switching z-pass and z-fail; never tracking lost or found).
     graph::GraphDecl buildGraph(const SceneFrameState& state);
     // Writes the camera frame (8-bit BGR) into this slot's staging buffer and the state's lights into
     // its light buffer, and binds the slot's imports of the graph built last.
     void prepare(graph::Executor& executor, uint32_t slot, const cv::Mat& bgr, const SceneFrameState& state);
+    // Writes the slot's camera state: call from Executor::submitFrame's beforeSubmit.
+    void latch(uint32_t slot, const LatchedPose& pose);
+    // The slot's camera state as the GPU read it (valid once the slot's frame completed).
+    passes::GpuCameraState cameraState(uint32_t slot) const { return cameraStates_.read(slot); }
+    uint64_t cameraStateAllocations() const { return cameraStates_.allocations(); }
     const uint8_t* readback(uint32_t slot) const;  // sRGB RGBA8, valid once the slot's frame completed
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
@@ -93,7 +112,6 @@ private:
     graph::ResourceRef addVirtualLights(graph::GraphBuilder& graph, const SceneFrameState& state, graph::ResourceRef camera,
                                         graph::ResourceRef output);
     passes::LitMesh litMesh(graph::GraphBuilder& graph, const std::string& name, const GpuMesh& mesh, const glm::vec3& color);
-    passes::LiveTransform transformOf(const glm::mat4& worldFromModel) const;
     graph::ResourceRef importStatic(graph::GraphBuilder& graph, const std::string& name, const vk::Buffer& buffer,
                                     VkBufferUsageFlags usage);
 
@@ -101,8 +119,10 @@ private:
     uint32_t width_;
     uint32_t height_;
     int bands_;
-    glm::mat4 projection_;
-    std::optional<glm::mat4> viewFromWorld_;
+    glm::dmat4 projection_;
+    glm::dmat4 choiceView_{1.0};  // the pose the CPU's choices use: the newest known at build time
+    passes::CameraStateSlots cameraStates_;
+    graph::ResourceRef cameraStateRef_;
     passes::CameraUpload camera_;
     std::unique_ptr<passes::CameraUndistortPass> undistort_;
     passes::FullscreenImagePass background_;        // the camera image into the linear frame

@@ -107,6 +107,50 @@ private:
     nlohmann::json frames_ = nlohmann::json::array();  // [image sequence, pose's sequence or null] per rendered frame
 };
 
+passes::CameraVisibility visibilityOf(track::TrackingStatus status) {
+    switch (status) {
+        case track::TrackingStatus::Tracked: return passes::CameraVisibility::Tracked;
+        case track::TrackingStatus::Held: return passes::CameraVisibility::Held;
+        case track::TrackingStatus::Lost: break;
+    }
+    return passes::CameraVisibility::Lost;
+}
+
+// Per frame, for --stats: the captured frame shown, the tracking result the graph was built with
+// and the one latched, and the camera state read back from the slot's buffer once the frame
+// completed (what the GPU read).
+class LatchLog {
+public:
+    struct Latch {
+        uint64_t image = 0;
+        std::optional<uint64_t> built;
+        std::optional<uint64_t> latched;
+    };
+    void latched(uint32_t slot, const Latch& latch) { pending_[slot] = latch; }
+    void complete(uint32_t slot, const SceneFrame& frame) {
+        const auto found = pending_.find(slot);
+        if (found == pending_.end()) return;
+        const passes::GpuCameraState gpu = frame.cameraState(slot);
+        const Latch& l = found->second;
+        nlohmann::json matrix = nlohmann::json::array();
+        for (int c = 0; c < 4; ++c) {
+            for (int r = 0; r < 4; ++r) matrix.push_back(gpu.views[0].viewFromWorld[c][r]);
+        }
+        const auto sequence = [](const std::optional<uint64_t>& s) { return s ? nlohmann::json(*s) : nlohmann::json(nullptr); };
+        frames_.push_back({{"image", l.image},
+                           {"built", sequence(l.built)},
+                           {"latched", sequence(l.latched)},
+                           {"read", {{"pose_sequence", gpu.flags.w}, {"visible", gpu.flags.x != 0}, {"status", gpu.flags.y},
+                                     {"view_from_world", matrix}}}});
+        pending_.erase(found);
+    }
+    const nlohmann::json& json() const { return frames_; }
+
+private:
+    std::map<uint32_t, Latch> pending_;
+    nlohmann::json frames_ = nlohmann::json::array();
+};
+
 void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std::string& input) {
     std::printf("scene %s: input %s, %dx%d, fx %.2f fy %.2f%s\n", scene.file.c_str(), input.c_str(),
                 assets.calibration.width, assets.calibration.height, assets.calibration.fx(), assets.calibration.fy(),
@@ -198,8 +242,13 @@ int runScene(const SceneRunOptions& options) {
 
     SceneFrame frame(context, assets, options.framesInFlight);
     graph::Executor executor(context, options.framesInFlight);
-    executor.setGraph(frame.buildGraph({}));
     LightPlacer lights(assets);
+    // The first graph already has every pass a tracked frame has: tracking found later changes no
+    // structure.
+    SceneFrameState first;
+    first.lights = lights.place(track::TrackResult{});
+    executor.setGraph(frame.buildGraph(first));
+    LatchLog latches;
     uint64_t recompiles = 0;
 
     track::CaptureThread capture(std::move(source), {options.paceFps});
@@ -246,24 +295,39 @@ int runScene(const SceneRunOptions& options) {
         } else {
             newest = tracking.latest();
         }
-        const track::RenderPose pose = track::renderPose(newest.get(), shown);
-        trackingStats.add(pose, pose.poseSequence && pose.poseSequence != lastUsed);
-        lastUsed = pose.poseSequence;
+        const track::RenderPose built = track::renderPose(newest.get(), shown);
         SceneFrameState state;
-        if (pose.cameraFromWorld) state.viewFromWorld = matrixOf(*pose.cameraFromWorld);
+        if (built.cameraFromWorld) state.viewFromWorld = matrixOf(*built.cameraFromWorld);
         state.lights = newest ? lights.place(newest->result) : lights.place(track::TrackResult{});
         state.seconds = seconds;
         recompiles += executor.updateGraph(frame.buildGraph(state)) ? 1 : 0;
 
         lastSlot = executor.beginFrame();
         collect();
+        latches.complete(lastSlot, frame);
         captured[executor.frameIndex()] = camera->captureTime;
         frame.prepare(executor, lastSlot, camera->image, state);
-        executor.submitFrame();
+        // The late latch: the newest tracking result once the frame is recorded, never an older one
+        // than the graph was built with.
+        executor.submitFrame([&] {
+            std::shared_ptr<const track::TrackedFrame> latched = wait == TrackingWait::EachFrame ? newest : tracking.latest();
+            if (!latched || (newest && latched->sequence < newest->sequence)) latched = newest;
+            const track::RenderPose pose = track::renderPose(latched.get(), shown);
+            trackingStats.add(pose, pose.poseSequence && pose.poseSequence != lastUsed);
+            lastUsed = pose.poseSequence;
+            LatchedPose latch;
+            if (pose.cameraFromWorld) latch.viewFromWorld = matrixOf(*pose.cameraFromWorld);
+            latch.visibility = visibilityOf(pose.status);
+            latch.poseSequence = pose.poseSequence.value_or(0);
+            latch.seconds = seconds;
+            frame.latch(lastSlot, latch);
+            latches.latched(lastSlot, {camera->sequence, built.poseSequence, pose.poseSequence});
+        });
         ++rendered;
     }
     executor.finish();
     collect();
+    for (uint32_t slot = 0; slot < executor.framesInFlight(); ++slot) latches.complete(slot, frame);
     const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
     tracking.latest();  // an error of the frame tracked last
     const track::TrackingCounts counts = tracking.counts();
@@ -303,6 +367,10 @@ int runScene(const SceneRunOptions& options) {
         json["tracking"] = trackingStats.toJson(counts, runSeconds);
         json["tracking"]["wait"] = wait == TrackingWait::EachFrame ? "each_frame" : "latest";
         json["tracking"]["dropped"] = capture.dropped();
+        json["camera_state"] = latches.json();
+        json["graph"] = {{"compiles", executor.compileCount()},
+                         {"slot_allocations", executor.slotAllocations()},
+                         {"camera_state_allocations", frame.cameraStateAllocations()}};
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
     }
     if (const int stopped = reportStop(rendered, options.frames)) return stopped;

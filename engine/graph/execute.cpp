@@ -182,6 +182,7 @@ void Executor::setGraph(GraphDecl graph) {
     takeTimings();
     DeviceDesc device = describeDevice(context_, graph);
     compiled_ = compile(graph, device);
+    ++compileCount_;
     graph_ = std::move(graph);
     for (uint32_t i = 0; i < slots_.size(); ++i) {
         slots_[i] = std::make_unique<Slot>();
@@ -199,6 +200,7 @@ bool Executor::updateGraph(GraphDecl graph) {
 }
 
 void Executor::createSlot(Slot& slot, uint32_t index) {
+    ++slotAllocations_;
     const std::string suffix = "#" + std::to_string(index);
     slot.device = context_.device();
     for (size_t lane = 0; lane < kLaneCount; ++lane) {
@@ -423,7 +425,7 @@ void Executor::recordPass(Slot& slot, VkCommandBuffer cmd, uint32_t passIndex) {
     }
 }
 
-void Executor::submitFrame() {
+void Executor::submitFrame(const std::function<void()>& beforeSubmit) {
     if (!frameOpen_) throw std::logic_error("submitFrame() without beginFrame()");
     Slot& slot = *slots_[currentSlot_];
     for (uint32_t r = 0; r < compiled_.resources.size(); ++r) {
@@ -445,7 +447,11 @@ void Executor::submitFrame() {
             for (uint32_t passIndex : batch.passes) recordPass(slot, cmd, passIndex);
         }
         PHANTOM_VK(vkEndCommandBuffer(cmd));
-
+    }
+    if (beforeSubmit) beforeSubmit();
+    for (size_t b = 0; b < compiled_.batches.size(); ++b) {
+        const Batch& batch = compiled_.batches[b];
+        VkCommandBuffer cmd = slot.batchCommands[b];
         std::vector<VkSemaphoreSubmitInfo> waits;
         for (const SemaphoreWait& wait : batch.waits) {
             VkSemaphoreSubmitInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};

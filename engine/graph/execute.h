@@ -17,6 +17,7 @@
 #include <condition_variable>
 #include <array>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -65,14 +66,18 @@ public:
     // Imports are bound per frame (the same resource may be a different image in every slot).
     void bindImage(uint32_t resource, const ImportedImage& image);
     void bindBuffer(uint32_t resource, VkBuffer buffer);
-    // Records and submits every batch of the frame begun last.
-    void submitFrame();
+    // Records every batch of the frame begun last, then calls `beforeSubmit` (the late latch: host
+    // writes to the frame's imports made there are seen by the GPU), then submits them.
+    void submitFrame(const std::function<void()>& beforeSubmit = {});
     // Waits for every submitted frame to complete.
     void finish();
 
     std::vector<FrameTiming> takeTimings();
     uint64_t frameIndex() const { return frameIndex_; }
     VkDeviceSize transientBytesPerSlot() const;
+    // How often a graph was compiled, and frame slots (pools, command buffers, transients) created.
+    uint64_t compileCount() const { return compileCount_; }
+    uint64_t slotAllocations() const { return slotAllocations_; }
 
 private:
     struct Slot;
@@ -88,6 +93,8 @@ private:
     std::array<VkSemaphore, kLaneCount> timelines_{};
     std::array<uint64_t, kLaneCount> laneValue_{};
     uint64_t frameIndex_ = 0;
+    uint64_t compileCount_ = 0;
+    uint64_t slotAllocations_ = 0;
     uint32_t currentSlot_ = 0;
     bool frameOpen_ = false;
     std::vector<FrameTiming> timings_;

@@ -5,9 +5,12 @@
 //                    C = D (F + (1 - F) S)
 //   virtual object:  C = albedo (ambient + sum_i E_i vis_i)
 //   nothing:         C = D (brighten), F D (darken/restore)
+//   hidden (the camera state's tracking is lost): C = D everywhere
 // The includer defines WRITE_INTERMEDIATES to also write S (before the clamp, alpha 1 on phantoms)
 // and the object colour (alpha 1 on objects) for the conformance checks.
 #include "lights.glsl"
+#define CAMERA_STATE_BINDING 6
+#include "camera_state.glsl"
 
 const uint kMaxShadedLights = 256u;  // 16 KiB, the uniform buffer range every device allows
 
@@ -67,6 +70,10 @@ void main() {
     outPhantomLight = vec4(0.0);
     outObjectColor = vec4(0.0);
 #endif
+    if (!virtualContentVisible()) {
+        outColor = vec4(d, 1.0);
+        return;
+    }
     if (kind == 0u) {
         outColor = vec4(brighten ? d : f * d, 1.0);
         return;

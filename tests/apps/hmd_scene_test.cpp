@@ -366,3 +366,129 @@ TEST(PhantomHmdScene, BadScenesAndInputsNameTheProblem) {
 }
 
 }  // namespace
+
+// The camera state the GPU read, from --stats: per frame the pose latched into the slot's buffer
+// just before submit, read back from that buffer once the frame completed.
+json cameraStateOf(const json& stats, uint64_t image) {
+    for (const json& frame : stats["camera_state"]) {
+        if (frame["image"] == image) return frame;
+    }
+    ADD_FAILURE() << "no camera state for frame " << image;
+    return json::object();
+}
+
+cv::Vec3d cameraCentreOf(const json& viewFromWorld) {
+    cv::Matx44d m;
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) m(r, c) = viewFromWorld[static_cast<size_t>(4 * c + r)].get<double>();
+    }
+    const cv::Matx44d inverse = m.inv();
+    return {inverse(0, 3) / inverse(3, 3), inverse(1, 3) / inverse(3, 3), inverse(2, 3) / inverse(3, 3)};
+}
+
+cv::Vec3d trueCameraCentre(uint64_t sequence) {
+    const phantom::track::Pose pose = phantom::track::demoTruePose(sequence);
+    return -(cv::Matx33d(pose.rotation).t() * cv::Vec3d(pose.translation));
+}
+
+// The late latch: frame k's matrices, as the GPU read them, come from frame k's own tracking (the
+// run waits for it), and they are the demo camera's true pose of frame k's image, not of another
+// frame's: the frames are the demo camera's frames 0, 30, ..., 150, some 5 cm apart.
+TEST(PhantomHmdScene, TheGpuReadsThePoseOfTheFramesOwnImage) {
+    const fs::path dir = freshDirectory("scene-latch");
+    demoScene(dir);
+    fs::create_directories(dir / "frames");
+    constexpr uint64_t kStep = 30;
+    constexpr int kFrames = 6;
+    for (int i = 0; i < kFrames; ++i) {
+        cv::imwrite((dir / "frames" / cv::format("f_%02d.png", i)).string(), demoFrame(kStep * static_cast<uint64_t>(i)));
+    }
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --input frames/f_%02d.png "
+                                                  "--frames 6 --stats s.json", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    std::ifstream statsFile(dir / "s.json");
+    const json stats = json::parse(statsFile);
+    ASSERT_EQ(stats["camera_state"].size(), static_cast<size_t>(kFrames));
+    for (int i = 0; i < kFrames; ++i) {
+        const json frame = cameraStateOf(stats, static_cast<uint64_t>(i));
+        EXPECT_EQ(frame["latched"], i);
+        EXPECT_EQ(frame["read"]["pose_sequence"], i);
+        EXPECT_EQ(frame["read"]["visible"], true);
+        const cv::Vec3d centre = cameraCentreOf(frame["read"]["view_from_world"]);
+        const double own = cv::norm(centre - trueCameraCentre(kStep * static_cast<uint64_t>(i)));
+        // A single 16 cm tag at 0.6 m: the tracked camera centre is good to about 2 cm (depth).
+        EXPECT_LT(own, 0.03) << "frame " << i << ": the GPU's camera is " << own << " m from the true one";
+        for (int j = 0; j < kFrames; ++j) {
+            if (j == i) continue;
+            EXPECT_GT(cv::norm(centre - trueCameraCentre(kStep * static_cast<uint64_t>(j))), own)
+                << "frame " << i << " drew nearer frame " << j << "'s true pose than its own";
+        }
+    }
+}
+
+// Without waiting for the tracking (an HMD's way), the latched result is never older than the one
+// the graph was built with, and the buffer the GPU read holds the latched one.
+TEST(PhantomHmdScene, TheLatchedPoseIsNeverOlderThanTheBuiltOne) {
+    const fs::path dir = freshDirectory("scene-latch-latest");
+    demoScene(dir);
+    fs::create_directories(dir / "frames");
+    constexpr int kFrames = 20;
+    for (int i = 0; i < kFrames; ++i) {
+        cv::imwrite((dir / "frames" / cv::format("f_%02d.png", i)).string(), demoFrame(static_cast<uint64_t>(i)));
+    }
+    // Played as a 10 fps camera: the tracking keeps up with some frames and lags behind others.
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --input frames/f_%02d.png "
+                                                  "--pace 10 --tracking latest --frames 20 --stats s.json", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    std::ifstream statsFile(dir / "s.json");
+    const json stats = json::parse(statsFile);
+    // A paced input drops the frames the renderer was too slow for: one camera state per frame drawn.
+    ASSERT_EQ(stats["camera_state"].size(), stats["frames"].get<size_t>());
+    ASSERT_FALSE(stats["camera_state"].empty());
+    for (const json& frame : stats["camera_state"]) {
+        if (frame["latched"].is_null()) {
+            EXPECT_TRUE(frame["built"].is_null());
+            EXPECT_EQ(frame["read"]["visible"], false);
+            continue;
+        }
+        if (!frame["built"].is_null()) {
+            EXPECT_GE(frame["latched"].get<uint64_t>(), frame["built"].get<uint64_t>());
+        }
+        EXPECT_LE(frame["latched"].get<uint64_t>(), frame["image"].get<uint64_t>());
+        EXPECT_EQ(frame["read"]["pose_sequence"], frame["latched"]);
+    }
+}
+
+// Tracked, held, lost, tracked again: one graph compiled, no frame slot or camera-state buffer made
+// again; the lost frames' camera state hides the virtual content and the found ones show it.
+TEST(PhantomHmdScene, LosingAndFindingTheTrackKeepsTheGraph) {
+    for (const std::string sceneFile : {"scene.json", "lit_demo.json"}) {
+        const fs::path dir = freshDirectory("scene-relost");
+        demoScene(dir, [](json& scene) { scene["tracking"]["hold_frames"] = 1; });
+        json lit = json::parse(std::ifstream(kScenes / "lit_demo.json"));
+        lit["tracking"]["hold_frames"] = 1;
+        std::ofstream(dir / "lit_demo.json") << lit.dump(2);
+        fs::create_directories(dir / "frames");
+        const cv::Mat blank(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
+        const std::vector<bool> seen = {true, true, false, false, false, true, true};
+        for (size_t i = 0; i < seen.size(); ++i) {
+            cv::imwrite((dir / "frames" / cv::format("f_%02d.png", int(i))).string(), seen[i] ? demoFrame(i) : blank);
+        }
+        const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene " + sceneFile +
+                                                      " --input frames/f_%02d.png --frames 7 --stats s.json", dir);
+        ASSERT_EQ(run.exitCode, 0) << sceneFile << "\n" << run.output;
+        std::ifstream statsFile(dir / "s.json");
+        const json stats = json::parse(statsFile);
+        EXPECT_EQ(stats["tracking"]["tracked"], 4) << sceneFile;
+        EXPECT_EQ(stats["tracking"]["held"], 1) << sceneFile;
+        EXPECT_EQ(stats["tracking"]["lost"], 2) << sceneFile;
+        EXPECT_EQ(stats["graph"]["compiles"], 1) << sceneFile;
+        EXPECT_EQ(stats["graph"]["slot_allocations"], 2) << sceneFile;  // --frames-in-flight 2
+        EXPECT_EQ(stats["graph"]["camera_state_allocations"], 2) << sceneFile;
+        EXPECT_NE(run.output.find("graph recompiled 0 time(s)"), std::string::npos) << run.output;
+        const std::vector<bool> visible = {true, true, true, false, false, true, true};
+        for (size_t i = 0; i < visible.size(); ++i) {
+            EXPECT_EQ(cameraStateOf(stats, i)["read"]["visible"], visible[i]) << sceneFile << " frame " << i;
+        }
+    }
+}
