@@ -36,13 +36,13 @@ CameraState fixedCamera(const glm::dmat4& viewFromWorld, const glm::dmat4& clipF
     return state;
 }
 
-ResourceRef addCameraStateUpload(GraphBuilder& graph, const CameraState& state) {
+BufferRef addCameraStateUpload(GraphBuilder& graph, const CameraState& state) {
     const GpuCameraState gpu = gpuCameraState(state);
-    ResourceRef buffer = graph.createBuffer("camera_state", sizeof(GpuCameraState));
+    BufferRef buffer = graph.createBuffer("camera_state", sizeof(GpuCameraState));
     graph.addPass("camera_state", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         buffer = pass.write(buffer, Access::TransferDst);
-        return [gpu, id = buffer.id](PassContext& ctx) {
-            vkCmdUpdateBuffer(ctx.cmd, ctx.buffer(id), 0, sizeof(gpu), &gpu);
+        return [gpu, buffer](PassContext& ctx) {
+            vkCmdUpdateBuffer(ctx.cmd, ctx.buffer(buffer), 0, sizeof(gpu), &gpu);
         };
     });
     return buffer;
@@ -58,12 +58,12 @@ CameraStateSlots::CameraStateSlots(const vk::Context& context, uint32_t slots) {
     }
 }
 
-ResourceRef CameraStateSlots::import(GraphBuilder& graph) {
+BufferRef CameraStateSlots::import(GraphBuilder& graph) {
     ImportDesc desc;
     desc.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     // Written by the host before the submit that reads it (a submit makes host writes visible).
     desc.initial = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT};
-    const ResourceRef ref = graph.importBuffer("camera_state", sizeof(GpuCameraState), desc);
+    const BufferRef ref = graph.importBuffer("camera_state", sizeof(GpuCameraState), desc);
     id_ = ref.id;
     return ref;
 }

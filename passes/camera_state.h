@@ -59,7 +59,7 @@ GpuCameraState gpuCameraState(const CameraState& state);
 CameraState fixedCamera(const glm::dmat4& viewFromWorld, const glm::dmat4& clipFromView);
 
 // Declares the frame's camera state as a buffer written by a transfer pass at the frame's start.
-graph::ResourceRef addCameraStateUpload(graph::GraphBuilder& graph, const CameraState& state);
+graph::BufferRef addCameraStateUpload(graph::GraphBuilder& graph, const CameraState& state);
 
 // One host-visible camera-state buffer per frame slot. A slot's buffer is written only between
 // the host seeing that slot's previous frame complete and submitting its next one.
@@ -67,7 +67,7 @@ class CameraStateSlots {
 public:
     CameraStateSlots(const vk::Context& context, uint32_t slots);
 
-    graph::ResourceRef import(graph::GraphBuilder& graph);  // "camera_state", read by the scene passes
+    graph::BufferRef import(graph::GraphBuilder& graph);  // "camera_state", read by the scene passes
     void bind(graph::Executor& executor, uint32_t slot) const;
     void write(uint32_t slot, const CameraState& state);
     // What the GPU read (or will read) for the slot's frame: the buffer itself, read back.

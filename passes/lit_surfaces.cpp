@@ -37,7 +37,7 @@ LitSurfacesPass::LitSurfacesPass(const vk::Context& context, VkFormat depthStenc
 
 LitSurfaceImages LitSurfacesPass::add(GraphBuilder& graph, const LitSurfaceImages& images,
                                       const std::vector<LitMesh>& phantoms, const std::vector<LitMesh>& objects,
-                                      ResourceRef cameraState) {
+                                      BufferRef cameraState) {
     LitSurfaceImages out;
     graph.addPass("lit_surfaces", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         readMeshes(pass, phantoms);
@@ -49,7 +49,7 @@ LitSurfaceImages LitSurfacesPass::add(GraphBuilder& graph, const LitSurfaceImage
         out.position = pass.write(images.position, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         out.normal = pass.write(images.normal, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         out.shadowMask = pass.write(images.shadowMask, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
-        return [this, phantoms, objects, camera = cameraState.id](PassContext& ctx) {
+        return [this, phantoms, objects, camera = cameraState](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))

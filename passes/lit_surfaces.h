@@ -19,10 +19,10 @@
 namespace phantom::passes {
 
 struct LitSurfaceImages {
-    graph::ResourceRef depthStencil;
-    graph::ResourceRef position;
-    graph::ResourceRef normal;
-    graph::ResourceRef shadowMask;
+    graph::ImageRef depthStencil;
+    graph::ImageRef position;
+    graph::ImageRef normal;
+    graph::ImageRef shadowMask;
 };
 
 class LitSurfacesPass {
@@ -33,7 +33,7 @@ public:
     LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat);
 
     LitSurfaceImages add(graph::GraphBuilder& graph, const LitSurfaceImages& images, const std::vector<LitMesh>& phantoms,
-                         const std::vector<LitMesh>& objects, graph::ResourceRef cameraState);
+                         const std::vector<LitMesh>& objects, graph::BufferRef cameraState);
 
 private:
     vk::PipelineLayout layout_;

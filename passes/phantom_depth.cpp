@@ -27,8 +27,8 @@ PhantomDepthPass::PhantomDepthPass(const vk::Context& context, VkFormat depthFor
     : layout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "phantom_depth.layout"),
       pipeline_(context, layout_, pipelineDesc(depthFormat), "phantom_depth") {}
 
-ResourceRef PhantomDepthPass::add(GraphBuilder& graph, ResourceRef depth, std::vector<PhantomMesh> phantoms,
-                                  ResourceRef cameraState) {
+ImageRef PhantomDepthPass::add(GraphBuilder& graph, ImageRef depth, std::vector<PhantomMesh> phantoms,
+                                  BufferRef cameraState) {
     graph.addPass("phantom_depth", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         for (const PhantomMesh& phantom : phantoms) {
             pass.read(phantom.positions, Access::VertexBuffer);
@@ -38,7 +38,7 @@ ResourceRef PhantomDepthPass::add(GraphBuilder& graph, ResourceRef depth, std::v
         ClearValue far{};
         far.depthStencil = {1.0f, 0};
         depth = pass.write(depth, Access::DepthStencilAttachment, LoadOp::Clear, far);
-        return [this, phantoms = std::move(phantoms), camera = cameraState.id](PassContext& ctx) {
+        return [this, phantoms = std::move(phantoms), camera = cameraState](PassContext& ctx) {
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))

@@ -18,8 +18,8 @@
 namespace phantom::passes {
 
 struct PhantomMesh {
-    graph::ResourceRef positions;  // vec4 per vertex
-    std::optional<graph::ResourceRef> indices;
+    graph::BufferRef positions;  // vec4 per vertex
+    std::optional<graph::BufferRef> indices;
     uint32_t vertexCount = 0;
     uint32_t indexCount = 0;
     glm::mat4 worldFromModel{1.0f};
@@ -28,8 +28,8 @@ struct PhantomMesh {
 class PhantomDepthPass {
 public:
     PhantomDepthPass(const vk::Context& context, VkFormat depthFormat);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef depth, std::vector<PhantomMesh> phantoms,
-                           graph::ResourceRef cameraState);
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef depth, std::vector<PhantomMesh> phantoms,
+                           graph::BufferRef cameraState);
 
 private:
     vk::PipelineLayout layout_;

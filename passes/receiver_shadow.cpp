@@ -41,7 +41,7 @@ ReceiverShadowPass::ReceiverShadowPass(const vk::Context& context, VkFormat colo
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "receiver_shadow.layout"),
       pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat), "receiver_shadow") {}
 
-void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, ResourceRef lighting, ResourceRef cameraState,
+void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, BufferRef lighting, BufferRef cameraState,
                                  uint32_t bands) const {
     if (bands < 1 || bands > receiver.bakedBands) {
         throw std::invalid_argument("receiver lighting order " + std::to_string(bands) + " is outside 1.." +
@@ -54,11 +54,11 @@ void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, Re
     pass.read(cameraState, Access::StorageReadGraphics);
 }
 
-void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, uint32_t lighting, uint32_t cameraState,
+void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, BufferRef lighting, BufferRef cameraState,
                                 const glm::mat4& worldFromModel, uint32_t bands) const {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vk::DescriptorPush()
-        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake.id))
+        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
         .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(cameraState))
         .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
@@ -67,8 +67,8 @@ void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver
     drawMesh(ctx, receiver.positions, receiver.indices, receiver.vertexCount, receiver.indexCount);
 }
 
-ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, const Receiver& receiver,
-                                    ResourceRef lighting, const glm::mat4& worldFromModel, ResourceRef cameraState,
+ImageRef ReceiverShadowPass::add(GraphBuilder& graph, ImageRef target, const Receiver& receiver,
+                                    BufferRef lighting, const glm::mat4& worldFromModel, BufferRef cameraState,
                                     uint32_t bands) {
     if (depthFormat_ != VK_FORMAT_UNDEFINED) {
         throw std::invalid_argument("receiver_shadow: a pass with depth is added with addDepthTested");
@@ -76,7 +76,7 @@ ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, con
     graph.addPass("receiver_shadow", QueueClass::Graphics, false, [&](PassBuilder& pass) {
         declare(pass, receiver, lighting, cameraState, bands);
         target = pass.write(target, Access::ColorAttachment);
-        return [this, receiver, lighting = lighting.id, camera = cameraState.id, worldFromModel, bands](PassContext& ctx) {
+        return [this, receiver, lighting, camera = cameraState, worldFromModel, bands](PassContext& ctx) {
             record(ctx, receiver, lighting, camera, worldFromModel, bands);
         };
     });
@@ -84,14 +84,14 @@ ResourceRef ReceiverShadowPass::add(GraphBuilder& graph, ResourceRef target, con
 }
 
 ColorDepth ReceiverShadowPass::addDepthTested(GraphBuilder& graph, ColorDepth target, const Receiver& receiver,
-                                              ResourceRef lighting, const glm::mat4& worldFromModel,
-                                              ResourceRef cameraState, uint32_t bands, const std::string& name) {
+                                              BufferRef lighting, const glm::mat4& worldFromModel,
+                                              BufferRef cameraState, uint32_t bands, const std::string& name) {
     if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         declare(pass, receiver, lighting, cameraState, bands);
         target.color = pass.write(target.color, Access::ColorAttachment);
         pass.read(target.depth, Access::DepthRead);
-        return [this, receiver, lighting = lighting.id, camera = cameraState.id, worldFromModel, bands](PassContext& ctx) {
+        return [this, receiver, lighting, camera = cameraState, worldFromModel, bands](PassContext& ctx) {
             record(ctx, receiver, lighting, camera, worldFromModel, bands);
         };
     });

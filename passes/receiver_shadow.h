@@ -21,9 +21,9 @@
 namespace phantom::passes {
 
 struct Receiver {
-    graph::ResourceRef positions;
-    std::optional<graph::ResourceRef> indices;
-    graph::ResourceRef bake;  // 1 + 2 x coefficients floats per vertex (phantom-bake --receiver)
+    graph::BufferRef positions;
+    std::optional<graph::BufferRef> indices;
+    graph::BufferRef bake;  // 1 + 2 x coefficients floats per vertex (phantom-bake --receiver)
     uint32_t vertexCount = 0;
     uint32_t indexCount = 0;
     uint32_t bakedBands = 0;
@@ -32,18 +32,18 @@ struct Receiver {
 class ReceiverShadowPass {
 public:
     ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat = VK_FORMAT_UNDEFINED);
-    graph::ResourceRef add(graph::GraphBuilder& graph, graph::ResourceRef target, const Receiver& receiver,
-                           graph::ResourceRef lighting, const glm::mat4& worldFromModel, graph::ResourceRef cameraState,
+    graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef target, const Receiver& receiver,
+                           graph::BufferRef lighting, const glm::mat4& worldFromModel, graph::BufferRef cameraState,
                            uint32_t bands);
     // Tested against the phantoms' depth.
     ColorDepth addDepthTested(graph::GraphBuilder& graph, ColorDepth target, const Receiver& receiver,
-                              graph::ResourceRef lighting, const glm::mat4& worldFromModel, graph::ResourceRef cameraState,
+                              graph::BufferRef lighting, const glm::mat4& worldFromModel, graph::BufferRef cameraState,
                               uint32_t bands, const std::string& name);
 
 private:
-    void declare(graph::PassBuilder& pass, const Receiver& receiver, graph::ResourceRef lighting,
-                 graph::ResourceRef cameraState, uint32_t bands) const;
-    void record(const graph::PassContext& ctx, const Receiver& receiver, uint32_t lighting, uint32_t cameraState,
+    void declare(graph::PassBuilder& pass, const Receiver& receiver, graph::BufferRef lighting,
+                 graph::BufferRef cameraState, uint32_t bands) const;
+    void record(const graph::PassContext& ctx, const Receiver& receiver, graph::BufferRef lighting, graph::BufferRef cameraState,
                 const glm::mat4& worldFromModel, uint32_t bands) const;
 
     VkFormat depthFormat_;

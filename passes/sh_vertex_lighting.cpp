@@ -50,11 +50,11 @@ void ShVertexLightingPass::checkBands(const ShObject& object, const ShDraw& draw
     }
 }
 
-void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, uint32_t lighting,
-                                  uint32_t cameraState, const ShDraw& draw) const {
+void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, BufferRef lighting,
+                                  BufferRef cameraState, const ShDraw& draw) const {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vk::DescriptorPush()
-        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer.id))
+        .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))
         .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(cameraState))
         .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
@@ -65,7 +65,7 @@ void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object
 
 namespace {
 
-void declareInputs(PassBuilder& pass, const ShObject& object, ResourceRef lighting, ResourceRef cameraState) {
+void declareInputs(PassBuilder& pass, const ShObject& object, BufferRef lighting, BufferRef cameraState) {
     pass.read(object.positions, Access::VertexBuffer);
     if (object.indices) pass.read(*object.indices, Access::IndexBuffer);
     pass.read(object.transfer, Access::StorageReadGraphics);
@@ -75,15 +75,15 @@ void declareInputs(PassBuilder& pass, const ShObject& object, ResourceRef lighti
 
 }  // namespace
 
-ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, const ShObject& object,
-                                      ResourceRef lighting, const ShDraw& draw, ResourceRef cameraState, LoadOp load,
+ImageRef ShVertexLightingPass::add(GraphBuilder& graph, ImageRef target, const ShObject& object,
+                                      BufferRef lighting, const ShDraw& draw, BufferRef cameraState, LoadOp load,
                                       const std::string& name) {
     checkBands(object, draw);
     if (depthFormat_ != VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": a pass with depth is added with addDepthTested");
     graph.addPass(name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         declareInputs(pass, object, lighting, cameraState);
         target = pass.write(target, Access::ColorAttachment, load, ClearValue{{0, 0, 0, 1}});
-        return [this, object, lighting = lighting.id, camera = cameraState.id, draw](PassContext& ctx) {
+        return [this, object, lighting, camera = cameraState, draw](PassContext& ctx) {
             record(ctx, object, lighting, camera, draw);
         };
     });
@@ -91,7 +91,7 @@ ResourceRef ShVertexLightingPass::add(GraphBuilder& graph, ResourceRef target, c
 }
 
 ColorDepth ShVertexLightingPass::addDepthTested(GraphBuilder& graph, ColorDepth target, const ShObject& object,
-                                                ResourceRef lighting, const ShDraw& draw, ResourceRef cameraState,
+                                                BufferRef lighting, const ShDraw& draw, BufferRef cameraState,
                                                 const std::string& name) {
     checkBands(object, draw);
     if (depthFormat_ == VK_FORMAT_UNDEFINED) throw std::invalid_argument(name + ": the pass was made without depth");
@@ -99,7 +99,7 @@ ColorDepth ShVertexLightingPass::addDepthTested(GraphBuilder& graph, ColorDepth 
         declareInputs(pass, object, lighting, cameraState);
         target.color = pass.write(target.color, Access::ColorAttachment);
         target.depth = pass.write(target.depth, Access::DepthStencilAttachment);
-        return [this, object, lighting = lighting.id, camera = cameraState.id, draw](PassContext& ctx) {
+        return [this, object, lighting, camera = cameraState, draw](PassContext& ctx) {
             record(ctx, object, lighting, camera, draw);
         };
     });

@@ -47,8 +47,8 @@ ShadowVolumeStencilPass::ShadowVolumeStencilPass(const vk::Context& context, VkF
       zPass_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZPass, false), "shadow_volume_zpass"),
       zFail_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZFail, depthClamp_), "shadow_volume_zfail") {}
 
-ResourceRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& name, ResourceRef depthStencil,
-                                         std::span<const ShadowVolume> volumes, ResourceRef cameraState,
+ImageRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& name, ImageRef depthStencil,
+                                         std::span<const ShadowVolume> volumes, BufferRef cameraState,
                                          StencilMode mode, const PixelRect& scissor, bool clearStencil) {
     graph.addPass("shadow_volume_stencil." + name, QueueClass::Graphics, false, [&](PassBuilder& pass) {
         for (const ShadowVolume& volume : volumes) {
@@ -62,7 +62,7 @@ ResourceRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string&
                                   clearStencil ? LoadOp::Clear : LoadOp::Load, clear);
         std::vector<ShadowVolume> drawn(volumes.begin(), volumes.end());
         const VkPipeline pipeline = mode == StencilMode::ZPass ? zPass_.handle() : zFail_.handle();
-        return [this, drawn, pipeline, camera = cameraState.id, scissor](PassContext& ctx) {
+        return [this, drawn, pipeline, camera = cameraState, scissor](PassContext& ctx) {
             if (scissor.empty()) return;
             const VkRect2D rect{{scissor.x, scissor.y}, {scissor.width, scissor.height}};
             vkCmdSetScissor(ctx.cmd, 0, 1, &rect);
@@ -71,10 +71,10 @@ ResourceRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string&
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             for (const ShadowVolume& volume : drawn) {
-                const VkBuffer vertices = ctx.buffer(volume.vertices.id);
+                const VkBuffer vertices = ctx.buffer(volume.vertices);
                 const VkDeviceSize offset = 0;
                 vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &vertices, &offset);
-                vkCmdDrawIndirect(ctx.cmd, ctx.buffer(volume.drawCommand.id), 0, 1, sizeof(VkDrawIndirectCommand));
+                vkCmdDrawIndirect(ctx.cmd, ctx.buffer(volume.drawCommand), 0, 1, sizeof(VkDrawIndirectCommand));
             }
         };
     });

@@ -31,8 +31,8 @@ public:
     // `cameraState` (passes/camera_state.h): the view's clip-from-world (infinite far plane), the
     // same the scene depth was drawn with; nothing drawn while virtual content is hidden. An empty
     // scissor draws nothing.
-    graph::ResourceRef add(graph::GraphBuilder& graph, const std::string& name, graph::ResourceRef depthStencil,
-                           std::span<const ShadowVolume> volumes, graph::ResourceRef cameraState, StencilMode mode,
+    graph::ImageRef add(graph::GraphBuilder& graph, const std::string& name, graph::ImageRef depthStencil,
+                           std::span<const ShadowVolume> volumes, graph::BufferRef cameraState, StencilMode mode,
                            const PixelRect& scissor, bool clearStencil);
 
     bool depthClamped() const { return depthClamp_; }

@@ -72,15 +72,15 @@ CaseResult runShVertexLightingBunny(vk::Context& context) {
     object.vertexCount = vertices;
     object.transferStride = 9;
     object.bakedBands = 3;
-    const ResourceRef lightingRef = graph.importBuffer("lighting", lightingBuffer.size(), storageImport);
-    const ResourceRef fullRef = graph.importBuffer("read_full", imageBytes, readbackImport());
-    const ResourceRef lowRef = graph.importBuffer("read_low", imageBytes, readbackImport());
+    const BufferRef lightingRef = graph.importBuffer("lighting", lightingBuffer.size(), storageImport);
+    const BufferRef fullRef = graph.importBuffer("read_full", imageBytes, readbackImport());
+    const BufferRef lowRef = graph.importBuffer("read_low", imageBytes, readbackImport());
     const ImageDesc targetDesc{kFloatTarget, kGridWidth, height, 1, false};
     // The points are clip coordinates already: an identity camera.
-    const ResourceRef cameraState = passes::addCameraStateUpload(graph, passes::fixedCamera(glm::dmat4(1.0), glm::dmat4(1.0)));
-    ResourceRef full = pass.add(graph, graph.createImage("full", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 3},
+    const BufferRef cameraState = passes::addCameraStateUpload(graph, passes::fixedCamera(glm::dmat4(1.0), glm::dmat4(1.0)));
+    ImageRef full = pass.add(graph, graph.createImage("full", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 3},
                                 cameraState, LoadOp::Clear, "sh_lighting_order3");
-    ResourceRef low = pass.add(graph, graph.createImage("low", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 2},
+    ImageRef low = pass.add(graph, graph.createImage("low", targetDesc), object, lightingRef, {glm::mat4(1.0f), glm::vec3(1.0f), 2},
                                cameraState, LoadOp::Clear, "sh_lighting_order2");
     graph.markOutput(passes::addReadback(graph, "read_full", full, fullRef));
     graph.markOutput(passes::addReadback(graph, "read_low", low, lowRef));

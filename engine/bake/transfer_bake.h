@@ -7,9 +7,10 @@
 // the first hit and T interpolated there.
 //
 // Each vertex draws its directions from its own generator, seeded by (seed, vertex index), so a
-// bake is bit-identical whatever the thread count or shard split. Shadow rays are traced as Embree
-// packets of one tile of the sample grid each, then summed in sample order, so the packet width
-// does not change the result either.
+// bake is bit-identical whatever the thread count or shard split. A vertex's shadow rays are traced
+// as one Embree stream, in tiles of the sample grid (so that rays traced together are coherent), and
+// summed in that order in float blocks with double block sums (bake file version 2; version 1 summed
+// a double basis per direction, the same transfer to within 1e-6, far below the sampling noise).
 #pragma once
 
 #include "engine/bake/ray_scene.h"
@@ -53,12 +54,12 @@ std::vector<float> bakeTransfer(const scene::Mesh& receiver, const std::vector<c
 
 // The shadow rays the bake traces for vertex `v` of `receiver`, in the order it traces them (tiles of
 // the sample grid, so that each packet is coherent): for benches and tests that trace the same rays
-// another way. No directions where the vertex has no normal.
+// another way. No directions where the vertex has no normal. Pass b > 0: the rays of bounce b.
 struct VertexRays {
     glm::vec3 origin{0.0f};
     std::vector<glm::vec3> directions;
 };
-VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options);
+VertexRays shadowRays(const scene::Mesh& receiver, size_t v, float sceneScale, const BakeOptions& options, uint32_t pass = 0);
 
 // The ray origin offset that keeps surfaces from shadowing themselves: proportional to the scene
 // scale (so 1 cm and 1 km scenes behave alike) and never below float resolution at the point.
