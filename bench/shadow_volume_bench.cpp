@@ -10,6 +10,7 @@
 #include "engine/scene/shadow_caster.h"
 #include "engine/scene/shapes.h"
 #include "engine/track/camera_projection.h"
+#include "passes/camera_state.h"
 #include "passes/shadow_mask.h"
 #include "passes/shadow_silhouette.h"
 #include "passes/shadow_volume_stencil.h"
@@ -111,6 +112,9 @@ Figures measure(vk::Context& context, const Config& config) {
     passes::ShadowMaskPass maskPass(context, kDepthStencil, kMask);
 
     GraphBuilder graph;
+    const BufferRef cameraState = passes::addCameraStateUpload(
+        graph, passes::fixedCamera(view.cameraFromWorld,
+                                   track::projectionFromIntrinsics(k, int(config.width), int(config.height), view.nearPlane)));
     ImportDesc storage;
     storage.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     std::vector<BufferRef> occluderRefs;
@@ -150,7 +154,7 @@ Figures measure(vk::Context& context, const Config& config) {
         const passes::PixelRect scissor = passes::lightScissor(view, light);
         scissorPixels += double(scissor.width) * scissor.height;
         const std::string name = "light" + std::to_string(l);
-        depth = stencil.add(graph, name, depth, volumes, clip, config.mode, scissor, true);
+        depth = stencil.add(graph, name, depth, volumes, cameraState, config.mode, scissor, true);
         masks.push_back(maskPass.add(graph, name, depth,
                                      graph.createImage("shadow_mask." + name, {kMask, config.width, config.height, 1, false})));
     }
