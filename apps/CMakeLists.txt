@@ -1,13 +1,19 @@
+# The command-line options every program shares, without Vulkan (the fuzz build parses with them).
+add_library(phantom_cli_options STATIC common/cli_options.cpp)
+target_include_directories(phantom_cli_options PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_cli_options PUBLIC CLI11::CLI11)
+
 add_library(phantom_app_common STATIC
   common/cli.cpp
   common/frame_bounds.cpp
   common/png.cpp)
 target_include_directories(phantom_app_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_app_common PUBLIC CLI11::CLI11 phantom_vk phantom_io PRIVATE PkgConfig::STB)
+target_link_libraries(phantom_app_common PUBLIC phantom_cli_options phantom_vk phantom_io PRIVATE PkgConfig::STB)
 
 add_library(phantom_hmd_lib STATIC
   phantom-hmd/demo_frame.cpp
   phantom-hmd/output_slots.cpp
+  phantom-hmd/resident_memory.cpp
   phantom-hmd/run_stats.cpp
   phantom-hmd/stop_signal.cpp)
 target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json)
@@ -20,7 +26,7 @@ add_library(phantom_scene_runtime STATIC
 target_link_libraries(phantom_scene_runtime PUBLIC phantom_hmd_lib phantom_scene_file phantom_track phantom_bake phantom_sh
   opencv_imgcodecs)
 
-add_executable(phantom-hmd phantom-hmd/main.cpp)
+add_executable(phantom-hmd phantom-hmd/main.cpp phantom-hmd/hmd_options.cpp)
 target_link_libraries(phantom-hmd PRIVATE phantom_scene_runtime)
 
 add_executable(phantom-conformance
@@ -74,11 +80,12 @@ target_link_libraries(phantom-conformance PRIVATE phantom_hmd_lib phantom_bake p
 target_compile_definitions(phantom-conformance PRIVATE PHANTOM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 add_executable(phantom-bake
+  phantom-bake/bake_cli.cpp
   phantom-bake/bake_command.cpp
   phantom-bake/main.cpp
   phantom-bake/probe_command.cpp)
 target_link_libraries(phantom-bake PRIVATE phantom_bake phantom_sh phantom_app_common nlohmann_json::nlohmann_json)
 
-add_executable(phantom-trace phantom-trace/main.cpp phantom-trace/polygon_window.cpp)
+add_executable(phantom-trace phantom-trace/main.cpp phantom-trace/polygon_window.cpp phantom-trace/trace_cli.cpp)
 target_link_libraries(phantom-trace PRIVATE phantom_track phantom_app_common nlohmann_json::nlohmann_json opencv_imgcodecs
   opencv_calib3d opencv_highgui)

@@ -1,3 +1,4 @@
+if(NOT PHANTOM_FUZZ)  # the fuzz build (tests/fuzz) has no Vulkan
 # The frame graph's declaration and compile step: Vulkan headers only, no Vulkan library, so its
 # tests run on a machine without any Vulkan driver.
 add_library(phantom_graph STATIC
@@ -10,11 +11,13 @@ add_library(phantom_graph STATIC
   graph/structure.cpp)
 target_include_directories(phantom_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_graph PUBLIC Vulkan::Headers)
+endif()
 
 # Writing outputs through a temporary name (standard library only).
 add_library(phantom_io STATIC io/atomic_file.cpp)
 target_include_directories(phantom_io PUBLIC ${PROJECT_SOURCE_DIR})
 
+if(NOT PHANTOM_FUZZ)
 # The Vulkan core: instance, device, memory, resources, pipelines, timestamps, debug names.
 add_library(phantom_vk STATIC
   vk/check.cpp
@@ -33,6 +36,7 @@ target_link_libraries(phantom_vk PUBLIC Vulkan::Vulkan glm::glm PRIVATE phantom_
 find_package(Threads REQUIRED)
 add_library(phantom_graph_exec STATIC graph/execute.cpp)
 target_link_libraries(phantom_graph_exec PUBLIC phantom_graph phantom_vk Threads::Threads)
+endif()
 
 if(NOT PHANTOM_CORE_ONLY)
   # Spherical harmonics and light probes (OpenEXR, stb_image for Radiance .hdr).
@@ -42,6 +46,7 @@ if(NOT PHANTOM_CORE_ONLY)
     sh/lighting_order.cpp
     sh/probe.cpp
     sh/probe_io.cpp
+    sh/probe_io_exr.cpp
     sh/probe_io_radiance.cpp
     sh/quadrature.cpp
     sh/rotation.cpp)

@@ -1,7 +1,8 @@
-// What every program shares on the command line: exit codes (0 success, 1 runtime failure with a
-// message naming the input and the problem, 2 usage error) and the Vulkan device options.
+// What every program shares on the command line: the options and exit codes of cli_options.h,
+// and the Vulkan context they select.
 #pragma once
 
+#include "apps/common/cli_options.h"
 #include "engine/vk/context.h"
 
 #include <CLI/CLI.hpp>
@@ -10,24 +11,6 @@
 #include <string>
 
 namespace phantom::apps {
-
-constexpr int kExitRuntimeFailure = 1;
-constexpr int kExitUsage = 2;
-
-struct DeviceOptions {
-    std::string device;
-    bool validate = false;
-};
-
-void addDeviceOptions(CLI::App& app, DeviceOptions& options);
-
-// A number in [low, high] (or (low, high] with lowExclusive): refuses NaN and infinity too, which
-// CLI11's ranges let through, and states the bounds in a few digits.
-CLI::Validator numberIn(double low, double high, bool lowExclusive = false);
-
-// Throws CLI::ValidationError (exit 2) when an output file's name is a directory, before any work
-// is done, so that a long run does not end in an unwritable file.
-void checkOutputFile(const std::string& option, const std::string& path);
 
 // The program's Vulkan context options: --device, and validation from --validate or PHANTOM_VALIDATE=1.
 vk::ContextOptions contextOptions(const DeviceOptions& options, const std::string& applicationName);

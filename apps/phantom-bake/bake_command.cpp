@@ -1,6 +1,6 @@
 #include "apps/phantom-bake/bake_command.h"
 
-#include "apps/common/cli.h"
+#include "apps/common/cli_options.h"
 
 #include "engine/bake/transfer_bake.h"
 #include "engine/bake/transfer_file.h"

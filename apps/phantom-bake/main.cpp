@@ -2,8 +2,7 @@
 // receiver shadow ratios baked with Embree, shard merging, bake file inspection, and the SH
 // coefficients of light probes.
 #include "apps/common/cli.h"
-#include "apps/phantom-bake/bake_command.h"
-#include "apps/phantom-bake/probe_command.h"
+#include "apps/phantom-bake/bake_cli.h"
 
 int main(int argc, char** argv) {
     using namespace phantom::apps;
@@ -13,19 +12,12 @@ int main(int argc, char** argv) {
                  "  phantom-bake info FILE                   describe a bake file\n"
                  "  phantom-bake probe ENVMAP [options]      SH coefficients of a light probe",
                  "phantom-bake"};
-    app.require_subcommand(0, 1);
-    BakeCommandOptions bake;
-    addBakeOptions(app, bake);
-    ProbeCommandOptions probe;
-    addProbeCommand(app, probe);
-    MergeCommandOptions merge;
-    CLI::App* mergeCommand = addMergeCommand(app, merge);
-    std::string infoFile;
-    CLI::App* infoCommand = addInfoCommand(app, infoFile);
+    BakeCli cli;
+    addBakeCli(app, cli);
     return runMain(app, argc, argv, [&] {
-        if (app.got_subcommand("probe")) return runProbeCommand(probe);
-        if (mergeCommand->parsed()) return runMerge(merge);
-        if (infoCommand->parsed()) return runInfo(infoFile);
-        return runBake(bake);
+        if (cli.probeCommand->parsed()) return runProbeCommand(cli.probe);
+        if (cli.mergeCommand->parsed()) return runMerge(cli.merge);
+        if (cli.infoCommand->parsed()) return runInfo(cli.infoFile);
+        return runBake(cli.bake);
     });
 }

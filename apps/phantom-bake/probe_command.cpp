@@ -1,6 +1,6 @@
 #include "apps/phantom-bake/probe_command.h"
 
-#include "apps/common/cli.h"
+#include "apps/common/cli_options.h"
 
 #include "engine/sh/irradiance.h"
 #include "engine/sh/probe_io.h"

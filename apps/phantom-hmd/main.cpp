@@ -4,6 +4,7 @@
 #include "apps/common/cli.h"
 #include "apps/common/frame_bounds.h"
 #include "apps/phantom-hmd/demo_frame.h"
+#include "apps/phantom-hmd/hmd_options.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_run.h"
 #include "apps/phantom-hmd/stop_signal.h"
@@ -13,31 +14,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <regex>
 
 namespace {
 
 using namespace phantom;
-
-struct Options {
-    apps::DeviceOptions device;
-    uint32_t frames = 30;
-    uint32_t framesInFlight = 2;
-    std::string size = "640x480";
-    std::string out = "phantom-out";
-    std::string stats;
-    std::string dumpGraph;
-    bool stereo = false;
-    bool listDevices = false;
-    std::string scene;
-    std::string input;
-    double paceFps = 0;
-    std::string calib;
-    std::string quality;
-    std::string tracking;
-    int trackingNice = 10;
-    track::DetectorSettings detector;
-};
 
 const char* deviceTypeName(VkPhysicalDeviceType type) {
     switch (type) {
@@ -57,17 +37,10 @@ int listDevices() {
     return 0;
 }
 
-// A soak runs 10,000 frames; a count past this is a typo, not a run.
-constexpr uint32_t kMaxFrames = 100'000'000;
-
-const std::regex kSizePattern(R"(([1-9]\d{0,4})x([1-9]\d{0,4}))");
-
 // --size was validated by the parser, so this cannot fail.
 apps::DemoSize parseSize(const std::string& text, bool stereo) {
-    std::smatch match;
-    std::regex_match(text, match, kSizePattern);
-    return {static_cast<uint32_t>(std::stoul(match[1])), static_cast<uint32_t>(std::stoul(match[2])),
-            stereo ? 2u : 1u};
+    const apps::SizeText size = *apps::parseSizeText(text);
+    return {size.width, size.height, stereo ? 2u : 1u};
 }
 
 void writeOutputImages(const std::filesystem::path& directory, const apps::DemoSize& size, const uint8_t* pixels) {
@@ -80,7 +53,7 @@ void writeOutputImages(const std::filesystem::path& directory, const apps::DemoS
     }
 }
 
-int run(const Options& options, const apps::DemoSize& size) {
+int run(const apps::HmdOptions& options, const apps::DemoSize& size) {
     const std::string what = "--size " + options.size;
     apps::checkFramePixels(what, size.width, size.height, size.views);
     vk::Context context(apps::contextOptions(options.device, "phantom-hmd"));
@@ -92,7 +65,7 @@ int run(const Options& options, const apps::DemoSize& size) {
     executor.setGraph(demo.buildGraph());
     if (!options.dumpGraph.empty()) apps::writeGraphDump(options.dumpGraph, executor);
 
-    apps::RunStats stats;
+    apps::RunStats stats(options.frames);
     std::map<uint64_t, std::chrono::steady_clock::time_point> captured;
     auto collect = [&] {
         for (const graph::FrameTiming& timing : executor.takeTimings()) {
@@ -128,52 +101,9 @@ int main(int argc, char** argv) {
     CLI::App app{"phantom-hmd: mixed-reality lighting and shadows, rendered through the Phantom frame graph.\n"
                  "With no arguments, runs the built-in demo and writes its last frame under ./phantom-out/.",
                  "phantom-hmd"};
-    Options options;
-    apps::addDeviceOptions(app, options.device);
-    app.add_option("--frames", options.frames, "frames to render, 1 to " + std::to_string(kMaxFrames))
-        ->check(CLI::Range(1u, kMaxFrames));
-    app.add_option("--frames-in-flight", options.framesInFlight, "frames the CPU may run ahead (at least 2)")
-        ->check(CLI::Range(2u, 8u));
-    app.add_option("--size", options.size, "output size, WIDTHxHEIGHT")
-        ->check(CLI::Validator(
-            [](std::string& text) {
-                return std::regex_match(text, kSizePattern) ? std::string() : "'" + text + "' is not WIDTHxHEIGHT";
-            },
-            "WIDTHxHEIGHT"));
-    app.add_option("--out", options.out, "directory for the output image(s)");
-    app.add_option("--stats", options.stats, "write frame and per-pass GPU timings as JSON");
-    app.add_option("--dump-graph", options.dumpGraph, "write the compiled frame graph (.dot: Graphviz, else text)");
-    app.add_flag("--stereo", options.stereo, "two views rendered with multiview");
-    app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices (index, name, type) and exit");
-    auto* scene = app.add_option("--scene", options.scene, "run a scene file (docs/scene-format.md)");
-    app.add_option("--input", options.input,
-                   "capture source, instead of the scene's: IMAGE, PATTERN_%04d.png, VIDEO, cam:N, demo[:WxH]")
-        ->needs(scene);
-    app.add_option("--pace", options.paceFps, "play a file input as a live camera at this many frames per second")
-        ->needs(scene)
-        ->check(apps::numberIn(0, 1000, true));
-    app.add_option("--calib", options.calib, "OpenCV calibration (YAML/XML) instead of the scene's camera")->needs(scene);
-    auto* quality = app.add_option("--quality", options.quality, "speed against accuracy: fast, balanced or reference")
-                        ->check(CLI::IsMember({"fast", "balanced", "reference"}))
-                        ->needs(scene);
-    auto* tracking = app.add_option("--tracking", options.tracking,
-                                    "wait: each frame waits for the tracking of its camera image (repeatable runs); latest: "
-                                    "frames take the newest pose and never wait. Default: wait for a file or demo input, "
-                                    "latest for a camera or --pace")
-                         ->check(CLI::IsMember({"wait", "latest"}))
-                         ->needs(scene);
-    app.add_option("--tracking-nice", options.trackingNice,
-                   "with --tracking latest, the tracking thread's nice value above the renderer's: higher leaves the renderer more CPU (default 10)")
-        ->check(CLI::Range(0, 19))
-        ->needs(scene);
-    track::DetectorSettings& d = options.detector;
-    auto* family = app.add_option("--family", d.family, "tag family (scenes)")->needs(scene);
-    auto* decimate = app.add_option("--decimate", d.decimate, "quad decimation (scenes)")->check(apps::numberIn(1, 16))->needs(scene);
-    auto* sigma = app.add_option("--sigma", d.sigma, "blur before quad detection, pixels (scenes)")->check(apps::numberIn(0, 100))->needs(scene);
-    auto* refine = app.add_option("--refine-edges", d.refineEdges, "refine quad edges, 0 or 1 (scenes)")->needs(scene);
-    auto* sharpening = app.add_option("--sharpening", d.sharpening, "decode sharpening (scenes)")->check(apps::numberIn(0, 1))->needs(scene);
-    auto* threads = app.add_option("--threads", d.threads, "detector threads (scenes)")->check(CLI::Range(1, 64))->needs(scene);
-    auto* size = app.get_option("--size");
+    apps::HmdOptions options;
+    apps::addHmdOptions(app, options);
+    const track::DetectorSettings& d = options.detector;
     return apps::runMain(app, argc, argv, [&] {
         if (options.listDevices) return listDevices();
         apps::checkOutputFile("--stats", options.stats);
@@ -184,16 +114,16 @@ int main(int argc, char** argv) {
                                       options.paceFps, options.out, options.stats, options.dumpGraph, {}, std::nullopt};
             apps::SceneOverrides& o = run.overrides;
             o.calib = options.calib;
-            if (quality->count()) o.quality = options.quality;
-            if (size->count()) o.size = options.size;
-            if (family->count()) o.family = d.family;
-            if (decimate->count()) o.decimate = d.decimate;
-            if (sigma->count()) o.sigma = d.sigma;
-            if (refine->count()) o.refineEdges = d.refineEdges;
-            if (sharpening->count()) o.sharpening = d.sharpening;
-            if (threads->count()) o.threads = d.threads;
+            if (app.count("--quality")) o.quality = options.quality;
+            if (app.count("--size")) o.size = options.size;
+            if (app.count("--family")) o.family = d.family;
+            if (app.count("--decimate")) o.decimate = d.decimate;
+            if (app.count("--sigma")) o.sigma = d.sigma;
+            if (app.count("--refine-edges")) o.refineEdges = d.refineEdges;
+            if (app.count("--sharpening")) o.sharpening = d.sharpening;
+            if (app.count("--threads")) o.threads = d.threads;
             run.trackingNice = options.trackingNice;
-            if (tracking->count()) {
+            if (app.count("--tracking")) {
                 run.trackingWait = options.tracking == "wait" ? apps::TrackingWait::EachFrame : apps::TrackingWait::Latest;
             }
             return apps::runScene(run);

@@ -1,5 +1,6 @@
 #include "apps/phantom-hmd/run_stats.h"
 
+#include "apps/phantom-hmd/resident_memory.h"
 #include "engine/vk/memory.h"
 
 #include <algorithm>
@@ -17,15 +18,45 @@ double percentile(std::vector<double> values, double fraction) {
     return values[below] * (1.0 - t) + values[above] * t;
 }
 
+namespace {
+
+// Capacity for `count` values whose pages are already resident: push_back then writes into
+// memory the process already holds.
+void reserveResident(std::vector<double>& values, size_t count) {
+    values.resize(count);
+    values.clear();
+}
+
+MemorySample sampleNow(size_t frame, const std::vector<double>& frameMs, size_t windowStart) {
+    const std::vector<double> window(frameMs.begin() + static_cast<ptrdiff_t>(windowStart), frameMs.end());
+    return {frame, residentBytes(), vk::DeviceMemory::liveAllocations(), vk::DeviceMemory::liveBytes(),
+            percentile(window, 0.95)};
+}
+
+}  // namespace
+
+RunStats::RunStats(size_t expectedFrames) : expectedFrames_(std::min(expectedFrames, kPreallocatedFrames)) {
+    reserveResident(frameMs_, expectedFrames_);
+    reserveResident(latencyMs_, expectedFrames_);
+    samples_.reserve(expectedFrames_ / kSampleFrames + 2);
+}
+
 void RunStats::addFrame(const graph::FrameTiming& timing, std::chrono::steady_clock::time_point captured) {
     using Ms = std::chrono::duration<double, std::milli>;
     if (frames_ > 0) frameMs_.push_back(Ms(timing.completed - lastCompleted_).count());
     lastCompleted_ = timing.completed;
     latencyMs_.push_back(Ms(timing.completed - captured).count());
     for (size_t pass = 0; pass < timing.passGpuMs.size(); ++pass) {
-        if (timing.passGpuMs[pass]) passMs_[pass].push_back(*timing.passGpuMs[pass]);
+        if (!timing.passGpuMs[pass]) continue;
+        std::vector<double>& times = passMs_[pass];
+        if (times.capacity() == 0) reserveResident(times, expectedFrames_);
+        times.push_back(*timing.passGpuMs[pass]);
     }
     ++frames_;
+    if (frames_ % kSampleFrames == 0) {
+        samples_.push_back(sampleNow(frames_, frameMs_, windowStart_));
+        windowStart_ = frameMs_.size();
+    }
 }
 
 nlohmann::json RunStats::toJson(const std::string& device, uint32_t width, uint32_t height, uint32_t views,
@@ -53,7 +84,20 @@ nlohmann::json RunStats::toJson(const std::string& device, uint32_t width, uint3
               {"transient_bytes_unaliased", compiled.unaliasedBytes},
               {"frames_in_flight", executor.framesInFlight()},
               {"device_allocations", vk::DeviceMemory::liveAllocations()},
-              {"device_bytes", vk::DeviceMemory::liveBytes()}}}};
+              {"device_bytes", vk::DeviceMemory::liveBytes()}}},
+            {"samples", samplesJson()}};
+}
+
+nlohmann::json RunStats::samplesJson() const {
+    nlohmann::json samples = nlohmann::json::array();
+    for (const MemorySample& s : samples_) {
+        samples.push_back({{"frame", s.frame},
+                           {"rss_bytes", s.residentBytes},
+                           {"device_allocations", s.deviceAllocations},
+                           {"device_bytes", s.deviceBytes},
+                           {"frame_ms_p95", s.frameMsP95}});
+    }
+    return samples;
 }
 
 }  // namespace phantom::apps

@@ -66,6 +66,18 @@ private:
 // thread's throughput, for --stats.
 class TrackingStats {
 public:
+    // Room for `expectedFrames` (at most kPreallocatedFrames) reserved and touched before the
+    // first frame, so that a soak's resident memory does not grow with these records
+    // (docs/bench/soak.md).
+    explicit TrackingStats(size_t expectedFrames) {
+        const size_t frames = std::min(expectedFrames, kPreallocatedFrames);
+        for (std::vector<double>* values : {&ageMs_, &ageFrames_, &predictedMs_}) {
+            values->resize(frames);
+            values->clear();
+        }
+        frames_.resize(frames);
+        frames_.clear();
+    }
     // `fresh`: the pose's tracking result is one no earlier frame used.
     void add(const track::RenderPose& pose, bool fresh) {
         if (!pose.poseSequence) {
@@ -76,7 +88,7 @@ public:
             ageFrames_.push_back(static_cast<double>(pose.imageSequence - *pose.poseSequence));
             predictedMs_.push_back(1e3 * pose.predictedSeconds);
         }
-        frames_.push_back({pose.imageSequence, pose.poseSequence ? nlohmann::json(*pose.poseSequence) : nlohmann::json(nullptr)});
+        frames_.push_back({pose.imageSequence, pose.poseSequence});
     }
     uint64_t count(track::TrackingStatus status) const {
         auto found = status_.find(status);
@@ -97,14 +109,21 @@ public:
                 {"pose_age_ms", {{"median", percentile(ageMs_, 0.5)}, {"p95", percentile(ageMs_, 0.95)}}},
                 {"pose_age_frames", {{"median", percentile(ageFrames_, 0.5)}, {"max", percentile(ageFrames_, 1.0)}}},
                 {"predicted_ms", {{"median", percentile(predictedMs_, 0.5)}, {"p95", percentile(predictedMs_, 0.95)}}},
-                {"frame_pose_of", frames_}};
+                {"frame_pose_of", framePoseOf()}};
     }
 
 private:
     std::map<track::TrackingStatus, uint64_t> status_;
     uint64_t withoutPose_ = 0;
     std::vector<double> ageMs_, ageFrames_, predictedMs_;
-    nlohmann::json frames_ = nlohmann::json::array();  // [image sequence, pose's sequence or null] per rendered frame
+    // per rendered frame: its image's sequence and its pose's (none: no pose yet)
+    std::vector<std::pair<uint64_t, std::optional<uint64_t>>> frames_;
+
+    nlohmann::json framePoseOf() const {
+        nlohmann::json frames = nlohmann::json::array();
+        for (const auto& [image, pose] : frames_) frames.push_back({image, pose ? nlohmann::json(*pose) : nlohmann::json(nullptr)});
+        return frames;
+    }
 };
 
 void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std::string& input) {
@@ -208,8 +227,8 @@ int runScene(const SceneRunOptions& options) {
     // A renderer that waits for the tracking gains nothing from lowering its priority.
     track::TrackingThread tracking(assets.tracker, track::MarkerMap(assets.markers), assets.calibration,
                                    {wait == TrackingWait::Latest ? options.trackingNice : 0});
-    RunStats stats;
-    TrackingStats trackingStats;
+    RunStats stats(options.frames);
+    TrackingStats trackingStats(options.frames);
     std::map<uint64_t, std::chrono::steady_clock::time_point> captured;
     auto collect = [&] {
         for (const graph::FrameTiming& timing : executor.takeTimings()) {

@@ -4,6 +4,7 @@
 //   phantom    a phantom mesh traced as a polygon on the marker's plane
 #include "apps/common/cli.h"
 #include "apps/phantom-trace/polygon_window.h"
+#include "apps/phantom-trace/trace_cli.h"
 #include "engine/track/calibration.h"
 #include "engine/track/phantom_trace.h"
 #include "engine/track/tag_pose.h"
@@ -20,37 +21,7 @@ namespace {
 using namespace phantom;
 using nlohmann::json;
 
-// Bounds on the numbers a user gives: far beyond real cameras and tags, far inside what the pose
-// solver keeps finite.
-constexpr double kMaxPixels = 1e6;
-constexpr double kMaxTagSize = 10.0;  // metres
-constexpr double kMaxSquare = 10.0;   // metres
-
-struct CameraOptions {
-    std::string calib;
-    double fx = 0, fy = 0, cx = 0, cy = 0;
-};
-
-void addCameraOptions(CLI::App& command, CameraOptions& camera) {
-    auto* calib = command.add_option("--calib", camera.calib, "OpenCV calibration file (YAML or XML)");
-    auto* fx = command.add_option("--fx", camera.fx, "focal length x, pixels (instead of --calib)")
-                   ->check(apps::numberIn(0, kMaxPixels, true));
-    command.add_option("--fy", camera.fy, "focal length y, pixels")->check(apps::numberIn(0, kMaxPixels, true));
-    command.add_option("--cx", camera.cx, "principal point x, pixels")->check(apps::numberIn(-kMaxPixels, kMaxPixels));
-    command.add_option("--cy", camera.cy, "principal point y, pixels")->check(apps::numberIn(-kMaxPixels, kMaxPixels));
-    calib->excludes(fx);
-}
-
-void addDetectorOptions(CLI::App& command, track::DetectorSettings& settings) {
-    command.add_option("--family", settings.family, "tag family");
-    command.add_option("--decimate", settings.decimate, "quad decimation (speed against accuracy)")->check(apps::numberIn(1, 16));
-    command.add_option("--sigma", settings.sigma, "Gaussian blur before quad detection, pixels")->check(apps::numberIn(0, 100));
-    command.add_option("--refine-edges", settings.refineEdges, "refine quad edges (0 or 1)");
-    command.add_option("--sharpening", settings.sharpening, "decode sharpening")->check(apps::numberIn(0, 1));
-    command.add_option("--threads", settings.threads, "detector threads")->check(CLI::Range(1, 64));
-}
-
-track::Calibration cameraFor(const CameraOptions& camera, const cv::Mat& image, const std::string& imageName) {
+track::Calibration cameraFor(const apps::CameraOptions& camera, const cv::Mat& image, const std::string& imageName) {
     track::Calibration calibration;
     if (!camera.calib.empty()) {
         calibration = track::readCalibration(camera.calib);
@@ -85,43 +56,15 @@ json poseJson(const track::Pose& pose) {
 int main(int argc, char** argv) {
     CLI::App app{"phantom-trace: AprilTag detection and pose, camera calibration, phantoms traced on a marker plane.",
                  "phantom-trace"};
-    app.require_subcommand(1, 1);
-
-    std::string image, out, polygon, board = "9x6";
-    double tagSize = 0, square = 0.025, subdivide = 0;
-    bool interactive = false;
-    CameraOptions camera;
-    track::DetectorSettings detector;
-    std::vector<std::string> images;
-
-    CLI::App* detect = app.add_subcommand("detect", "detect tags; print JSON: id, corners (OpenCV pixels, apriltag order), "
-                                                    "decision margin, the chosen pose and the other candidate");
-    detect->add_option("--image", image, "the photo")->required();
-    detect->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(apps::numberIn(0, kMaxTagSize, true));
-    addCameraOptions(*detect, camera);
-    addDetectorOptions(*detect, detector);
-
-    CLI::App* calibrate = app.add_subcommand("calibrate", "calibrate a camera from chessboard photos");
-    calibrate->add_option("--board", board, "inner corners, COLUMNSxROWS")->check(CLI::Validator(
-        [](std::string& text) { return std::regex_match(text, std::regex(R"([1-9]\d?x[1-9]\d?)")) ? "" : "expected COLUMNSxROWS"; },
-        "COLUMNSxROWS"));
-    calibrate->add_option("--square", square, "square edge, metres")->check(apps::numberIn(0, kMaxSquare, true));
-    calibrate->add_option("IMAGES", images, "the chessboard photos")->required();
-    calibrate->add_option("--out", out, "calibration file to write (.yml or .xml)")->required();
-
-    CLI::App* trace = app.add_subcommand("phantom", "back-project a traced polygon onto the marker plane and write a mesh");
-    trace->add_option("--image", image, "the photo with the marker")->required();
-    trace->add_option("--tag-size", tagSize, "edge of the black square, metres")->required()->check(apps::numberIn(0, kMaxTagSize, true));
-    auto* polygonOption = trace->add_option("--polygon", polygon, "pixels \"x1,y1 x2,y2 ...\" around the real surface");
-    trace->add_flag("--interactive", interactive, "click the polygon in a window instead (needs a display)")
-        ->excludes(polygonOption);
-    trace->add_option("--subdivide", subdivide,
-                      "split triangles until no edge is longer (metres; 0: off), into at most " +
-                          std::to_string(track::kMaxTracedTriangles) + " triangles")
-        ->check(apps::numberIn(0, kMaxTagSize * 1000));
-    trace->add_option("--out", out, "the mesh (.obj)")->required();
-    addCameraOptions(*trace, camera);
-    addDetectorOptions(*trace, detector);
+    apps::TraceCli cli;
+    apps::addTraceCli(app, cli);
+    const std::string &image = cli.image, &out = cli.out, &polygon = cli.polygon, &board = cli.board;
+    const double &tagSize = cli.tagSize, &square = cli.square, &subdivide = cli.subdivide;
+    const bool& interactive = cli.interactive;
+    const apps::CameraOptions& camera = cli.camera;
+    const track::DetectorSettings& detector = cli.detector;
+    const std::vector<std::string>& images = cli.images;
+    CLI::App *detect = cli.detect, *calibrate = cli.calibrate;
 
     return apps::runMain(app, argc, argv, [&]() -> int {
         if (calibrate->parsed()) {

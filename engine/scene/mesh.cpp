@@ -10,6 +10,25 @@
 #include <cstring>
 
 namespace phantom::scene {
+namespace {
+
+// A face without indices (a damaged face list the importer read as count 0): the importer's
+// steps count it as a polygon and then abort on an assertion in the triangulation (found by
+// tests/fuzz).
+void checkNoEmptyFaces(const aiScene& scene, const std::filesystem::path& path) {
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh& part = *scene.mMeshes[m];
+        for (unsigned f = 0; f < part.mNumFaces; ++f) {
+            if (part.mFaces[f].mNumIndices == 0) {
+                throw MeshError("mesh '" + path.string() + "': face " + std::to_string(f) +
+                                (scene.mNumMeshes > 1 ? " of part " + std::to_string(m) : std::string()) +
+                                " has no vertex indices (a damaged or cut-off face list)");
+            }
+        }
+    }
+}
+
+}  // namespace
 
 Mesh loadMesh(const std::filesystem::path& path, MeshReport* report) {
     std::error_code error;
@@ -17,15 +36,17 @@ Mesh loadMesh(const std::filesystem::path& path, MeshReport* report) {
     if (!std::filesystem::exists(path, error)) throw MeshError("cannot open mesh '" + path.string() + "': it does not exist");
     checkPlyCounts(path);
     Assimp::Importer importer;
-    // The importer's own validation runs before its other steps: an index past the vertices, or a
-    // face without indices (a truncated file), is refused there instead of crashing the
-    // triangulation.
-    const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                                                aiProcess_JoinIdenticalVertices |
-                                                                aiProcess_PreTransformVertices | aiProcess_SortByPType);
+    // The importer's own validation runs before its other steps: an index past the vertices is
+    // refused there instead of crashing the triangulation. A face without indices passes it, so
+    // the steps run only after checkNoEmptyFaces.
+    const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
         throw MeshError("cannot load mesh '" + path.string() + "': " + importer.GetErrorString());
     }
+    checkNoEmptyFaces(*scene, path);
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                         aiProcess_PreTransformVertices | aiProcess_SortByPType);
+    if (!scene) throw MeshError("cannot load mesh '" + path.string() + "': " + importer.GetErrorString());
     Mesh mesh;
     mesh.source = path.string();
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

@@ -102,7 +102,7 @@ void checkPlyCounts(const std::filesystem::path& path) {
     std::string format;
     std::vector<Element> elements;
     bool ended = false;
-    while (std::getline(in, line)) {
+    for (int number = 2; std::getline(in, line); ++number) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         std::istringstream words(line);
         std::string keyword;
@@ -111,8 +111,19 @@ void checkPlyCounts(const std::filesystem::path& path) {
             ended = true;
             break;
         }
+        // The importer skips a header line it does not know, and then leaks the mesh it builds
+        // from such a file (found by tests/fuzz): refused here instead.
+        if (keyword != "format" && keyword != "element" && keyword != "property" && keyword != "comment" &&
+            keyword != "obj_info" && !keyword.empty()) {
+            throw MeshError("mesh '" + name + "': line " + std::to_string(number) + " of the PLY header starts with '" +
+                            keyword + "', not format, element, property, comment, obj_info or end_header");
+        }
         if (keyword == "format") {
             words >> format;
+            if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") {
+                throw MeshError("mesh '" + name + "': PLY format '" + format +
+                                "' is not ascii, binary_little_endian or binary_big_endian");
+            }
         } else if (keyword == "element") {
             Element element;
             std::string count;

@@ -1,5 +1,6 @@
 #include "engine/sh/probe_io.h"
 
+#include "engine/sh/probe_io_exr.h"
 #include "engine/sh/probe_io_radiance.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -33,6 +34,11 @@ ProbeLayout layoutFromShape(const std::filesystem::path& path, uint32_t width, u
 
 // Read as 32-bit float whatever the file stores, so a 32-bit probe's bright sun keeps its value.
 Probe readExr(const std::filesystem::path& path) {
+    {
+        std::ifstream in(path, std::ios::binary);
+        const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        checkExrHeaders(bytes, path.string());
+    }
     try {
         Imf::InputFile file(path.c_str());
         const Imath::Box2i window = file.header().dataWindow();

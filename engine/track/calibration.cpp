@@ -20,10 +20,25 @@ Calibration readCalibration(const std::filesystem::path& path) {
     if (!file.isOpened()) throw CalibrationError("cannot parse calibration '" + name + "'");
     Calibration calibration;
     cv::Mat matrix, distortion;
-    file["camera_matrix"] >> matrix;
-    file["distortion_coefficients"] >> distortion;
+    // OpenCV checks a matrix's rows, cols and data against each other while reading it, and
+    // throws its own exception when they disagree (found by tests/fuzz).
+    try {
+        file["camera_matrix"] >> matrix;
+        file["distortion_coefficients"] >> distortion;
+        if (!file["image_width"].empty()) file["image_width"] >> calibration.width;
+        if (!file["image_height"].empty()) file["image_height"] >> calibration.height;
+        if (!file["avg_reprojection_error"].empty()) file["avg_reprojection_error"] >> calibration.rmsError;
+    } catch (const cv::Exception& error) {
+        throw CalibrationError("cannot parse calibration '" + name + "': " + error.err);
+    }
     if (matrix.empty()) throw CalibrationError("calibration '" + name + "' has no camera_matrix");
-    if (matrix.rows != 3 || matrix.cols != 3) throw CalibrationError("calibration '" + name + "': camera_matrix is not 3x3");
+    if (matrix.rows != 3 || matrix.cols != 3 || matrix.channels() != 1) {
+        throw CalibrationError("calibration '" + name + "': camera_matrix is not 3x3 with one channel");
+    }
+    if (!distortion.empty() && distortion.channels() != 1) {
+        throw CalibrationError("calibration '" + name + "': distortion_coefficients has " + std::to_string(distortion.channels()) +
+                               " channels, not one");
+    }
     matrix.convertTo(matrix, CV_64F);
     calibration.cameraMatrix = cv::Matx33d(matrix);
     if (!distortion.empty()) {
@@ -38,15 +53,12 @@ Calibration readCalibration(const std::filesystem::path& path) {
     if (file["image_width"].empty() || file["image_height"].empty()) {
         throw CalibrationError("calibration '" + name + "' has no image_width/image_height");
     }
-    file["image_width"] >> calibration.width;
-    file["image_height"] >> calibration.height;
     if (calibration.width <= 0 || calibration.height <= 0) {
         throw CalibrationError("calibration '" + name + "': image_width and image_height must be positive");
     }
     if (!(calibration.fx() > 0) || !(calibration.fy() > 0)) {
         throw CalibrationError("calibration '" + name + "': camera_matrix has a non-positive focal length");
     }
-    if (!file["avg_reprojection_error"].empty()) file["avg_reprojection_error"] >> calibration.rmsError;
     return calibration;
 }
 

@@ -1,0 +1,64 @@
+#include "apps/phantom-trace/trace_cli.h"
+
+#include "engine/track/phantom_trace.h"
+
+#include <regex>
+
+namespace phantom::apps {
+namespace {
+
+void addCameraOptions(CLI::App& command, CameraOptions& camera) {
+    auto* calib = command.add_option("--calib", camera.calib, "OpenCV calibration file (YAML or XML)");
+    auto* fx = command.add_option("--fx", camera.fx, "focal length x, pixels (instead of --calib)")
+                   ->check(numberIn(0, kMaxPixels, true));
+    command.add_option("--fy", camera.fy, "focal length y, pixels")->check(numberIn(0, kMaxPixels, true));
+    command.add_option("--cx", camera.cx, "principal point x, pixels")->check(numberIn(-kMaxPixels, kMaxPixels));
+    command.add_option("--cy", camera.cy, "principal point y, pixels")->check(numberIn(-kMaxPixels, kMaxPixels));
+    calib->excludes(fx);
+}
+
+void addDetectorOptions(CLI::App& command, track::DetectorSettings& settings) {
+    command.add_option("--family", settings.family, "tag family");
+    command.add_option("--decimate", settings.decimate, "quad decimation (speed against accuracy)")->check(numberIn(1, 16));
+    command.add_option("--sigma", settings.sigma, "Gaussian blur before quad detection, pixels")->check(numberIn(0, 100));
+    command.add_option("--refine-edges", settings.refineEdges, "refine quad edges (0 or 1)");
+    command.add_option("--sharpening", settings.sharpening, "decode sharpening")->check(numberIn(0, 1));
+    command.add_option("--threads", settings.threads, "detector threads")->check(CLI::Range(1, 64));
+}
+
+}  // namespace
+
+void addTraceCli(CLI::App& app, TraceCli& cli) {
+    app.require_subcommand(1, 1);
+
+    CLI::App* detect = cli.detect = app.add_subcommand("detect", "detect tags; print JSON: id, corners (OpenCV pixels, apriltag order), "
+                                                    "decision margin, the chosen pose and the other candidate");
+    detect->add_option("--image", cli.image, "the photo")->required();
+    detect->add_option("--tag-size", cli.tagSize, "edge of the black square, metres")->required()->check(numberIn(0, kMaxTagSize, true));
+    addCameraOptions(*detect, cli.camera);
+    addDetectorOptions(*detect, cli.detector);
+
+    CLI::App* calibrate = cli.calibrate = app.add_subcommand("calibrate", "calibrate a camera from chessboard photos");
+    calibrate->add_option("--board", cli.board, "inner corners, COLUMNSxROWS")->check(CLI::Validator(
+        [](std::string& text) { return std::regex_match(text, std::regex(R"([1-9]\d?x[1-9]\d?)")) ? "" : "expected COLUMNSxROWS"; },
+        "COLUMNSxROWS"));
+    calibrate->add_option("--square", cli.square, "square edge, metres")->check(numberIn(0, kMaxSquare, true));
+    calibrate->add_option("IMAGES", cli.images, "the chessboard photos")->required();
+    calibrate->add_option("--out", cli.out, "calibration file to write (.yml or .xml)")->required();
+
+    CLI::App* trace = cli.trace = app.add_subcommand("phantom", "back-project a traced polygon onto the marker plane and write a mesh");
+    trace->add_option("--image", cli.image, "the photo with the marker")->required();
+    trace->add_option("--tag-size", cli.tagSize, "edge of the black square, metres")->required()->check(numberIn(0, kMaxTagSize, true));
+    auto* polygonOption = trace->add_option("--polygon", cli.polygon, "pixels \"x1,y1 x2,y2 ...\" around the real surface");
+    trace->add_flag("--interactive", cli.interactive, "click the polygon in a window instead (needs a display)")
+        ->excludes(polygonOption);
+    trace->add_option("--subdivide", cli.subdivide,
+                      "split triangles until no edge is longer (metres; 0: off), into at most " +
+                          std::to_string(track::kMaxTracedTriangles) + " triangles")
+        ->check(numberIn(0, kMaxTagSize * 1000));
+    trace->add_option("--out", cli.out, "the mesh (.obj)")->required();
+    addCameraOptions(*trace, cli.camera);
+    addDetectorOptions(*trace, cli.detector);
+}
+
+}  // namespace phantom::apps

@@ -1,0 +1,41 @@
+// phantom-trace's command line: the detect, calibrate and phantom subcommands and their options,
+// set up apart from running them, so that the fuzz build (tests/fuzz) parses argv exactly as the
+// program does.
+#pragma once
+
+#include "apps/common/cli_options.h"
+#include "engine/track/tag_detector.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace phantom::apps {
+
+// Bounds on the numbers a user gives: far beyond real cameras and tags, far inside what the pose
+// solver keeps finite.
+constexpr double kMaxPixels = 1e6;
+constexpr double kMaxTagSize = 10.0;  // metres
+constexpr double kMaxSquare = 10.0;   // metres
+
+struct CameraOptions {
+    std::string calib;
+    double fx = 0, fy = 0, cx = 0, cy = 0;
+};
+
+struct TraceCli {
+    std::string image, out, polygon, board = "9x6";
+    double tagSize = 0, square = 0.025, subdivide = 0;
+    bool interactive = false;
+    CameraOptions camera;
+    track::DetectorSettings detector;
+    std::vector<std::string> images;
+    CLI::App* detect = nullptr;
+    CLI::App* calibrate = nullptr;
+    CLI::App* trace = nullptr;
+};
+
+void addTraceCli(CLI::App& app, TraceCli& cli);
+
+}  // namespace phantom::apps

@@ -1,0 +1,24 @@
+// A structural check of an OpenEXR file's headers, run before OpenEXR opens it: OpenEXR allocates
+// an attribute of whatever size the file states (a damaged size of 1.6 GB in a 2 kB file took 20 s
+// to allocate and free), and a data window of any size; both are refused here first.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace phantom::sh {
+
+// The most pixels a probe may have: 16384 x 8192, 1.5 GiB as 32-bit float RGB.
+constexpr uint64_t kMaxProbePixels = uint64_t{16384} * 8192;
+// No EXR codec packs this many pixels into one byte of the file (zlib's limit is about 1000:1 for
+// a whole 6-byte half RGB pixel); a data window past it belongs to a damaged header.
+constexpr uint64_t kMaxExrPixelsPerByte = 4096;
+
+// Throws ProbeError naming the file when a header is cut short, an attribute states a size past
+// the end of the file or below 0, or a data window is empty or has more pixels than
+// kMaxProbePixels or kMaxExrPixelsPerByte x the file's bytes. A file without the EXR magic number
+// is left to OpenEXR to refuse.
+void checkExrHeaders(std::span<const unsigned char> bytes, const std::string& name);
+
+}  // namespace phantom::sh
