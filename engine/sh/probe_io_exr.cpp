@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 
 namespace phantom::sh {
 namespace {
@@ -23,6 +24,38 @@ bool nullTerminated(std::span<const unsigned char> bytes, size_t offset, size_t&
     if (!end) return false;
     length = static_cast<size_t>(static_cast<const unsigned char*>(end) - (bytes.data() + offset));
     return true;
+}
+
+// The value sizes of the attribute types OpenEXR reads at their own size, whatever size the file
+// states: a wrong stated size leaves OpenEXR reading the next attribute from another place.
+const std::map<std::string, int32_t>& fixedSizes() {
+    static const std::map<std::string, int32_t> sizes{
+        {"box2i", 16},    {"box2f", 16},  {"chromaticities", 32}, {"compression", 1}, {"double", 8},
+        {"envmap", 1},    {"float", 4},   {"int", 4},             {"keycode", 28},    {"lineOrder", 1},
+        {"m33f", 36},     {"m33d", 72},   {"m44f", 64},           {"m44d", 128},      {"rational", 8},
+        {"tiledesc", 9},  {"timecode", 8}, {"v2i", 8},            {"v2f", 8},         {"v2d", 16},
+        {"v3i", 12},      {"v3f", 12},    {"v3d", 24},            {"deepImageState", 1}};
+    return sizes;
+}
+
+// A channel list, which OpenEXR reads up to its terminating empty name: that must be its last byte.
+bool channelListFills(std::span<const unsigned char> value) {
+    size_t offset = 0;
+    for (;;) {
+        size_t length = 0;
+        if (!nullTerminated(value, offset, length)) return false;
+        offset += length + 1;
+        if (length == 0) return offset == value.size();
+        offset += 16;  // pixel type, linear flag, reserved, x and y sampling
+        if (offset > value.size()) return false;
+    }
+}
+
+// A preview image, which OpenEXR reads as width x height RGBA bytes after its size.
+bool previewFills(std::span<const unsigned char> value) {
+    if (value.size() < 8) return false;
+    const auto width = static_cast<uint32_t>(readInt32(value, 0)), height = static_cast<uint32_t>(readInt32(value, 4));
+    return uint64_t{width} * height * 4 + 8 == value.size();
 }
 
 void checkDataWindow(std::span<const unsigned char> value, size_t fileBytes, const std::string& name) {
@@ -65,9 +98,17 @@ void checkExrHeaders(std::span<const unsigned char> bytes, const std::string& na
                 throw ProbeError("probe '" + name + "': EXR attribute '" + attribute + "' states " + std::to_string(size) +
                                  " bytes, but " + std::to_string(bytes.size() - offset) + " follow it");
             }
-            if (attribute == "dataWindow" && type == "box2i" && size == 16) {
-                checkDataWindow(bytes.subspan(offset, 16), bytes.size(), name);
+            const std::span<const unsigned char> value = bytes.subspan(offset, static_cast<size_t>(size));
+            const auto fixed = fixedSizes().find(type);
+            const bool fits = fixed != fixedSizes().end() ? size == fixed->second
+                              : type == "chlist"          ? channelListFills(value)
+                              : type == "preview"         ? previewFills(value)
+                                                          : true;
+            if (!fits) {
+                throw ProbeError("probe '" + name + "': EXR attribute '" + attribute + "' of type " + type + " states " +
+                                 std::to_string(size) + " bytes, which its value does not fill exactly");
             }
+            if (attribute == "dataWindow" && type == "box2i") checkDataWindow(value, bytes.size(), name);
             offset += static_cast<size_t>(size);
             if (!nullTerminated(bytes, offset, length)) throw cutShort();
         }
