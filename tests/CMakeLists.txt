@@ -175,10 +175,12 @@ add_dependencies(phantom_bad_input_tests phantom-hmd phantom-bake phantom-trace 
 gtest_discover_tests(phantom_bad_input_tests DISCOVERY_TIMEOUT 60)
 
 # The soak, short: 1,000 frames of the lit demo under validation; fails when RSS grows by more than
-# 1 MiB after the warm-up or the device allocations rise (bench/soak; never on time). Not under
-# the sanitizers, whose allocator quarantine grows RSS by design.
+# 1 MiB after the warm-up (500 frames: docs/bench/soak.md) or the device allocations rise
+# (bench/soak; never on time). Not under the sanitizers, whose allocator quarantine grows RSS by
+# design.
 if(NOT PHANTOM_SANITIZE)
-  add_test(NAME soak_lit_demo_1000_frames COMMAND ${PROJECT_SOURCE_DIR}/bench/soak ${PROJECT_BINARY_DIR} 1000 --size 320x240)
+  add_test(NAME soak_lit_demo_1000_frames COMMAND ${PROJECT_SOURCE_DIR}/bench/soak ${PROJECT_BINARY_DIR} 1000 --size 320x240
+    --warmup 500)
   set_tests_properties(soak_lit_demo_1000_frames PROPERTIES TIMEOUT 3000)
 endif()
 

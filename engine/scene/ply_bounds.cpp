@@ -26,6 +26,10 @@ struct Element {
     std::vector<Property> properties;
 };
 
+struct NotANumber {
+    std::string text;
+};
+
 // Walks the body value by value (lists by their counts) and throws when it ends before the last
 // element: the importer fills a cut-off file's missing faces silently.
 class BodyWalk {
@@ -55,7 +59,16 @@ private:
         return offset_ > start;
     }
     bool skip(uint64_t size) {
-        if (ascii_) return token(nullptr);
+        if (ascii_) {
+            std::string text;
+            if (!token(&text)) return false;
+            // The importer throws on a value that is not a number and leaks the mesh it was
+            // building (found by tests/fuzz): refused here instead.
+            char* end = nullptr;
+            std::strtod(text.c_str(), &end);
+            if (*end != '\0') throw NotANumber{text};
+            return true;
+        }
         if (body_.size() - offset_ < size) return false;
         offset_ += size;
         return true;
@@ -180,7 +193,14 @@ void checkPlyCounts(const std::filesystem::path& path) {
     for (const Element& e : elements) {
         if (e.properties.empty()) continue;
         for (uint64_t i = 0; i < e.count; ++i) {
-            if (!walk.element(e)) {
+            bool whole = false;
+            try {
+                whole = walk.element(e);
+            } catch (const NotANumber& value) {
+                throw MeshError("mesh '" + name + "': " + e.name + " " + std::to_string(i) + " holds '" + value.text +
+                                "', not a number");
+            }
+            if (!whole) {
                 throw MeshError("mesh '" + name + "' ends inside " + e.name + " " + std::to_string(i) + " of " +
                                 std::to_string(e.count) + " (truncated)");
             }

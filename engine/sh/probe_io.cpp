@@ -53,13 +53,13 @@ Probe readExr(const std::filesystem::path& path) {
         probe.width = static_cast<uint32_t>(width);
         probe.height = static_cast<uint32_t>(height);
         probe.rgb.resize(3 * static_cast<size_t>(width) * height);
-        char* origin = reinterpret_cast<char*>(probe.rgb.data()) -
-                       (static_cast<ptrdiff_t>(window.min.x) + static_cast<ptrdiff_t>(window.min.y) * width) * 3 * sizeof(float);
+        // Slice::Make places the data window's origin at the buffer's start (a pointer computed
+        // here by hand, before the buffer, overflowed for a window far from 0; found by tests/fuzz).
         Imf::FrameBuffer frame;
         const size_t xStride = 3 * sizeof(float), yStride = xStride * static_cast<size_t>(width);
-        frame.insert("R", Imf::Slice(Imf::FLOAT, origin, xStride, yStride));
-        frame.insert("G", Imf::Slice(Imf::FLOAT, origin + sizeof(float), xStride, yStride));
-        frame.insert("B", Imf::Slice(Imf::FLOAT, origin + 2 * sizeof(float), xStride, yStride));
+        frame.insert("R", Imf::Slice::Make(Imf::FLOAT, probe.rgb.data(), window, xStride, yStride));
+        frame.insert("G", Imf::Slice::Make(Imf::FLOAT, probe.rgb.data() + 1, window, xStride, yStride));
+        frame.insert("B", Imf::Slice::Make(Imf::FLOAT, probe.rgb.data() + 2, window, xStride, yStride));
         file.setFrameBuffer(frame);
         file.readPixels(window.min.y, window.max.y);
         if (Imf::hasEnvmap(file.header())) {

@@ -7,6 +7,25 @@
 #include <opencv2/imgproc.hpp>
 
 namespace phantom::track {
+namespace {
+
+// OpenCV allocates a matrix of the rows and cols a file states before it reads the data (a
+// damaged count asked for 48 GB; found by tests/fuzz): they are checked first.
+constexpr int kMaxCalibrationMatrixSide = 16;
+
+void checkMatrixNode(const cv::FileNode& node, const std::string& name, const std::string& field) {
+    if (node.empty()) return;
+    const bool sized = node.isMap() && node["rows"].isInt() && node["cols"].isInt() &&
+                       static_cast<int>(node["rows"]) >= 1 && static_cast<int>(node["cols"]) >= 1 &&
+                       static_cast<int>(node["rows"]) <= kMaxCalibrationMatrixSide &&
+                       static_cast<int>(node["cols"]) <= kMaxCalibrationMatrixSide;
+    if (!sized) {
+        throw CalibrationError("calibration '" + name + "': " + field + " is not an opencv-matrix with rows and cols from 1 to " +
+                               std::to_string(kMaxCalibrationMatrixSide));
+    }
+}
+
+}  // namespace
 
 Calibration readCalibration(const std::filesystem::path& path) {
     const std::string name = path.string();
@@ -23,6 +42,8 @@ Calibration readCalibration(const std::filesystem::path& path) {
     // OpenCV checks a matrix's rows, cols and data against each other while reading it, and
     // throws its own exception when they disagree (found by tests/fuzz).
     try {
+        checkMatrixNode(file["camera_matrix"], name, "camera_matrix");
+        checkMatrixNode(file["distortion_coefficients"], name, "distortion_coefficients");
         file["camera_matrix"] >> matrix;
         file["distortion_coefficients"] >> distortion;
         if (!file["image_width"].empty()) file["image_width"] >> calibration.width;
