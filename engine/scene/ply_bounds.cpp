@@ -110,8 +110,13 @@ uint64_t typeSize(const std::string& type, const std::filesystem::path& path) {
 void checkPlyCounts(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
-    if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) return;
+    if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
     const std::string name = path.string();
+    // The importer takes a file starting "ply" for a PLY file whatever follows on the line, and
+    // then read a damaged header for over 10 s (found by tests/fuzz).
+    if (line != "ply" && line != "ply\r") {
+        throw MeshError("mesh '" + name + "': its first line is '" + line.substr(0, 40) + "', not the 'ply' a PLY file starts with");
+    }
     std::string format;
     std::vector<Element> elements;
     bool ended = false;

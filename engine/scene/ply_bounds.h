@@ -15,7 +15,7 @@ constexpr uint64_t kMaxPlyElementCount = (uint64_t{1} << 31) - 1;
 // Throws MeshError naming the file, the element and its count when the header declares more
 // elements than the rest of the file can hold (every ASCII value takes at least a digit and a
 // separator; every binary value its type's size), or more than kMaxPlyElementCount. Files that do
-// not start with a PLY header are left to the importer.
+// not start with "ply" are left to the importer.
 void checkPlyCounts(const std::filesystem::path& path);
 
 }  // namespace phantom::scene
