@@ -13,9 +13,10 @@ namespace phantom::sh {
 
 // The most pixels a probe may have: 16384 x 8192, 1.5 GiB as 32-bit float RGB.
 constexpr uint64_t kMaxProbePixels = uint64_t{16384} * 8192;
-// No EXR codec packs this many pixels into one byte of the file (zlib's limit is about 1000:1 for
-// a whole 6-byte half RGB pixel); a data window past it belongs to a damaged header.
-constexpr uint64_t kMaxExrPixelsPerByte = 4096;
+// More pixels than this per byte of the file belong to a damaged header: zlib packs at most about
+// 1000 bytes into one, 170 half RGB pixels (a window of 2.4 million pixels in an 804-byte file
+// kept OpenEXR filling pixels past the 10 s limit; found by tests/fuzz).
+constexpr uint64_t kMaxExrPixelsPerByte = 256;
 
 // Throws ProbeError naming the file when a header is cut short, an attribute states a size past
 // the end of the file, below 0, or other than its value's, or a data window is empty or has more

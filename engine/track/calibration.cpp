@@ -31,9 +31,11 @@ Calibration readCalibration(const std::filesystem::path& path) {
     const std::string name = path.string();
     if (!std::filesystem::exists(path)) throw CalibrationError("cannot open calibration '" + name + "'");
     cv::FileStorage file;
+    // OpenCV's parsers throw cv::Exception, and on some damaged files the standard library's
+    // exceptions (std::length_error; found by tests/fuzz).
     try {
         file.open(name, cv::FileStorage::READ);
-    } catch (const cv::Exception& error) {
+    } catch (const std::exception& error) {
         throw CalibrationError("cannot parse calibration '" + name + "': " + error.what());
     }
     if (!file.isOpened()) throw CalibrationError("cannot parse calibration '" + name + "'");
@@ -51,6 +53,8 @@ Calibration readCalibration(const std::filesystem::path& path) {
         if (!file["avg_reprojection_error"].empty()) file["avg_reprojection_error"] >> calibration.rmsError;
     } catch (const cv::Exception& error) {
         throw CalibrationError("cannot parse calibration '" + name + "': " + error.err);
+    } catch (const std::exception& error) {
+        throw CalibrationError("cannot parse calibration '" + name + "': " + error.what());
     }
     if (matrix.empty()) throw CalibrationError("calibration '" + name + "' has no camera_matrix");
     if (matrix.rows != 3 || matrix.cols != 3 || matrix.channels() != 1) {
