@@ -77,6 +77,7 @@ private:
         if (ascii_) {
             std::string text;
             if (!token(&text)) return false;
+            if (text.find_first_not_of("0123456789") != std::string::npos) throw NotANumber{text};
             items = std::strtoull(text.c_str(), nullptr, 10);
             return true;
         }
