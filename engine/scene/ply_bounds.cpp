@@ -26,6 +26,10 @@ struct Element {
     std::vector<Property> properties;
 };
 
+struct NotANumber {
+    std::string text;
+};
+
 // Walks the body value by value (lists by their counts) and throws when it ends before the last
 // element: the importer fills a cut-off file's missing faces silently.
 class BodyWalk {
@@ -55,7 +59,16 @@ private:
         return offset_ > start;
     }
     bool skip(uint64_t size) {
-        if (ascii_) return token(nullptr);
+        if (ascii_) {
+            std::string text;
+            if (!token(&text)) return false;
+            // The importer throws on a value that is not a number and leaks the mesh it was
+            // building (found by tests/fuzz): refused here instead.
+            char* end = nullptr;
+            std::strtod(text.c_str(), &end);
+            if (*end != '\0') throw NotANumber{text};
+            return true;
+        }
         if (body_.size() - offset_ < size) return false;
         offset_ += size;
         return true;
@@ -64,6 +77,7 @@ private:
         if (ascii_) {
             std::string text;
             if (!token(&text)) return false;
+            if (text.find_first_not_of("0123456789") != std::string::npos) throw NotANumber{text};
             items = std::strtoull(text.c_str(), nullptr, 10);
             return true;
         }
@@ -97,12 +111,17 @@ uint64_t typeSize(const std::string& type, const std::filesystem::path& path) {
 void checkPlyCounts(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
-    if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) return;
+    if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
     const std::string name = path.string();
+    // The importer takes a file starting "ply" for a PLY file whatever follows on the line, and
+    // then read a damaged header for over 10 s (found by tests/fuzz).
+    if (line != "ply" && line != "ply\r") {
+        throw MeshError("mesh '" + name + "': its first line is '" + line.substr(0, 40) + "', not the 'ply' a PLY file starts with");
+    }
     std::string format;
     std::vector<Element> elements;
     bool ended = false;
-    while (std::getline(in, line)) {
+    for (int number = 2; std::getline(in, line); ++number) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         std::istringstream words(line);
         std::string keyword;
@@ -111,8 +130,19 @@ void checkPlyCounts(const std::filesystem::path& path) {
             ended = true;
             break;
         }
+        // The importer skips a header line it does not know, and then leaks the mesh it builds
+        // from such a file (found by tests/fuzz): refused here instead.
+        if (keyword != "format" && keyword != "element" && keyword != "property" && keyword != "comment" &&
+            keyword != "obj_info" && !keyword.empty()) {
+            throw MeshError("mesh '" + name + "': line " + std::to_string(number) + " of the PLY header starts with '" +
+                            keyword + "', not format, element, property, comment, obj_info or end_header");
+        }
         if (keyword == "format") {
             words >> format;
+            if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") {
+                throw MeshError("mesh '" + name + "': PLY format '" + format +
+                                "' is not ascii, binary_little_endian or binary_big_endian");
+            }
         } else if (keyword == "element") {
             Element element;
             std::string count;
@@ -169,7 +199,14 @@ void checkPlyCounts(const std::filesystem::path& path) {
     for (const Element& e : elements) {
         if (e.properties.empty()) continue;
         for (uint64_t i = 0; i < e.count; ++i) {
-            if (!walk.element(e)) {
+            bool whole = false;
+            try {
+                whole = walk.element(e);
+            } catch (const NotANumber& value) {
+                throw MeshError("mesh '" + name + "': " + e.name + " " + std::to_string(i) + " holds '" + value.text +
+                                "', not a number");
+            }
+            if (!whole) {
                 throw MeshError("mesh '" + name + "' ends inside " + e.name + " " + std::to_string(i) + " of " +
                                 std::to_string(e.count) + " (truncated)");
             }
