@@ -46,7 +46,9 @@ int runAndSignal(const fs::path& dir, int signal, const std::vector<std::string>
         if (text.find("device:") != std::string::npos) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    std::this_thread::sleep_for(std::chrono::seconds(1));
+    // Time for a first frame after the context is up, even on a loaded 2-core machine (a scene's
+    // first frame builds its pipelines); a signal before any frame leaves nothing to write.
+    std::this_thread::sleep_for(std::chrono::seconds(4));
     kill(pid, signal);
     int status = 0;
     while (waitpid(pid, &status, WNOHANG) == 0) {
