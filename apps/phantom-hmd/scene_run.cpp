@@ -140,7 +140,8 @@ passes::CameraVisibility visibilityOf(track::TrackingStatus status) {
 
 // Per frame, for --stats: the captured frame shown, the tracking result the graph was built with
 // and the one latched, and the camera state read back from the slot's buffer once the frame
-// completed (what the GPU read).
+// completed (what the GPU read). Plain records reserved and touched before the first frame, like
+// TrackingStats', so that a soak's resident memory does not grow with them; JSON only at the end.
 class LatchLog {
 public:
     struct Latch {
@@ -148,29 +149,43 @@ public:
         std::optional<uint64_t> built;
         std::optional<uint64_t> latched;
     };
+    explicit LatchLog(size_t expectedFrames) {
+        frames_.resize(std::min(expectedFrames, kPreallocatedFrames));
+        frames_.clear();
+    }
     void latched(uint32_t slot, const Latch& latch) { pending_[slot] = latch; }
     void complete(uint32_t slot, const SceneFrame& frame) {
         const auto found = pending_.find(slot);
         if (found == pending_.end()) return;
         const passes::GpuCameraState gpu = frame.cameraState(slot);
-        const Latch& l = found->second;
-        nlohmann::json matrix = nlohmann::json::array();
-        for (int c = 0; c < 4; ++c) {
-            for (int r = 0; r < 4; ++r) matrix.push_back(gpu.views[0].viewFromWorld[c][r]);
-        }
-        const auto sequence = [](const std::optional<uint64_t>& s) { return s ? nlohmann::json(*s) : nlohmann::json(nullptr); };
-        frames_.push_back({{"image", l.image},
-                           {"built", sequence(l.built)},
-                           {"latched", sequence(l.latched)},
-                           {"read", {{"pose_sequence", gpu.flags.w}, {"visible", gpu.flags.x != 0}, {"status", gpu.flags.y},
-                                     {"view_from_world", matrix}}}});
+        frames_.push_back({found->second, gpu.views[0].viewFromWorld, gpu.flags});
         pending_.erase(found);
     }
-    const nlohmann::json& json() const { return frames_; }
+    nlohmann::json json() const {
+        const auto sequence = [](const std::optional<uint64_t>& s) { return s ? nlohmann::json(*s) : nlohmann::json(nullptr); };
+        nlohmann::json frames = nlohmann::json::array();
+        for (const Completed& f : frames_) {
+            nlohmann::json matrix = nlohmann::json::array();
+            for (int c = 0; c < 4; ++c) {
+                for (int r = 0; r < 4; ++r) matrix.push_back(f.viewFromWorld[c][r]);
+            }
+            frames.push_back({{"image", f.latch.image},
+                              {"built", sequence(f.latch.built)},
+                              {"latched", sequence(f.latch.latched)},
+                              {"read", {{"pose_sequence", f.flags.w}, {"visible", f.flags.x != 0}, {"status", f.flags.y},
+                                        {"view_from_world", matrix}}}});
+        }
+        return frames;
+    }
 
 private:
+    struct Completed {
+        Latch latch;
+        glm::mat4 viewFromWorld;  // view 0's, as the GPU read it
+        glm::uvec4 flags;         // GpuCameraState::flags
+    };
     std::map<uint32_t, Latch> pending_;
-    nlohmann::json frames_ = nlohmann::json::array();
+    std::vector<Completed> frames_;
 };
 
 void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std::string& input) {
@@ -271,7 +286,7 @@ int runScene(const SceneRunOptions& options) {
     SceneFrameState first;
     first.lights = lights.place(track::TrackResult{});
     executor.setGraph(frame.buildGraph(first));
-    LatchLog latches;
+    LatchLog latches(options.frames);
     uint64_t recompiles = 0;
 
     track::CaptureThread capture(std::move(source), {options.paceFps});
