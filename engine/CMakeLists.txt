@@ -74,7 +74,7 @@ endif()
 
 if(NOT PHANTOM_CORE_ONLY)
   # Meshes from files (assimp) and the Embree bake of SH transfer.
-  add_library(phantom_scene STATIC scene/mesh.cpp scene/mesh_topology.cpp scene/ply_bounds.cpp scene/shadow_caster.cpp
+  add_library(phantom_scene STATIC scene/gltf_data_uris.cpp scene/mesh.cpp scene/mesh_topology.cpp scene/ply_bounds.cpp scene/shadow_caster.cpp
     scene/shapes.cpp)
   target_include_directories(phantom_scene PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(phantom_scene PUBLIC glm::glm PRIVATE assimp::assimp)

@@ -1,5 +1,6 @@
 #include "engine/scene/mesh.h"
 
+#include "engine/scene/gltf_data_uris.h"
 #include "engine/scene/ply_bounds.h"
 
 #include <assimp/Importer.hpp>
@@ -35,6 +36,7 @@ Mesh loadMesh(const std::filesystem::path& path, MeshReport* report) {
     if (std::filesystem::is_directory(path, error)) throw MeshError("mesh '" + path.string() + "' is a directory, not a mesh file");
     if (!std::filesystem::exists(path, error)) throw MeshError("cannot open mesh '" + path.string() + "': it does not exist");
     checkPlyCounts(path);
+    checkGltfDataUris(path);
     Assimp::Importer importer;
     // The importer's own validation runs before its other steps: an index past the vertices is
     // refused there instead of crashing the triangulation. A face without indices passes it, so
