@@ -68,6 +68,23 @@ bool RayScene::occluded(const glm::vec3& origin, const glm::vec3& direction, flo
 
 namespace {
 
+// Lane k of a packet of rays (RTCRay4/8/16, or the .ray of RTCRayHit4/8/16): one origin, its direction.
+template <typename Rays>
+void setLane(Rays& rays, size_t k, const glm::vec3& origin, const glm::vec3& direction, float near, float far) {
+    rays.org_x[k] = origin.x;
+    rays.org_y[k] = origin.y;
+    rays.org_z[k] = origin.z;
+    rays.dir_x[k] = direction.x;
+    rays.dir_y[k] = direction.y;
+    rays.dir_z[k] = direction.z;
+    rays.tnear[k] = near;
+    rays.tfar[k] = far;
+    rays.time[k] = 0.0f;
+    rays.mask[k] = 0xffffffffu;
+    rays.id[k] = 0;
+    rays.flags[k] = 0;
+}
+
 // One packet type and its trace call per width; Embree wants packets aligned to their width.
 template <typename Packet, void (*trace)(const int*, RTCScene, RTCIntersectContext*, Packet*), int width>
 void occludedPackets(RTCScene scene, const glm::vec3& origin, std::span<const glm::vec3> directions, float near,
@@ -83,18 +100,7 @@ void occludedPackets(RTCScene scene, const glm::vec3& origin, std::span<const gl
             // Lanes past the end repeat the last ray, masked off, so no lane holds garbage.
             const glm::vec3& d = directions[begin + std::min(k, count - 1)];
             valid[k] = k < count ? -1 : 0;
-            packet.org_x[k] = origin.x;
-            packet.org_y[k] = origin.y;
-            packet.org_z[k] = origin.z;
-            packet.dir_x[k] = d.x;
-            packet.dir_y[k] = d.y;
-            packet.dir_z[k] = d.z;
-            packet.tnear[k] = near;
-            packet.tfar[k] = far;
-            packet.time[k] = 0.0f;
-            packet.mask[k] = 0xffffffffu;
-            packet.id[k] = 0;
-            packet.flags[k] = 0;
+            setLane(packet, k, origin, d, near, far);
         }
         trace(valid, scene, &context, &packet);
         for (size_t k = 0; k < count; ++k) blocked[begin + k] = packet.tfar[k] < 0.0f ? 1 : 0;
@@ -114,18 +120,7 @@ void intersectPackets(RTCScene scene, const glm::vec3& origin, std::span<const g
         for (size_t k = 0; k < width; ++k) {
             const glm::vec3& d = directions[begin + std::min(k, count - 1)];
             valid[k] = k < count ? -1 : 0;
-            packet.ray.org_x[k] = origin.x;
-            packet.ray.org_y[k] = origin.y;
-            packet.ray.org_z[k] = origin.z;
-            packet.ray.dir_x[k] = d.x;
-            packet.ray.dir_y[k] = d.y;
-            packet.ray.dir_z[k] = d.z;
-            packet.ray.tnear[k] = near;
-            packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
-            packet.ray.time[k] = 0.0f;
-            packet.ray.mask[k] = 0xffffffffu;
-            packet.ray.id[k] = 0;
-            packet.ray.flags[k] = 0;
+            setLane(packet.ray, k, origin, d, near, std::numeric_limits<float>::infinity());
             packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         }
         trace(valid, scene, &context, &packet);
