@@ -106,6 +106,8 @@ if(NOT PHANTOM_CORE_ONLY)
     track/pose_velocity.cpp
     track/render_pose.cpp
     track/stereo_calibration.cpp
+    track/storage_shape.cpp
+    track/storage_text.cpp
     track/stereo_capture.cpp
     track/stereo_chessboard.cpp
     track/synthetic_tag.cpp
@@ -116,7 +118,8 @@ if(NOT PHANTOM_CORE_ONLY)
     track/tracking_state.cpp
     track/undistort_map.cpp)
   target_include_directories(phantom_track PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE phantom_io opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d apriltag::apriltag Threads::Threads)
+  target_link_libraries(phantom_track PUBLIC opencv_core glm::glm phantom_scene PRIVATE phantom_io opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d apriltag::apriltag Threads::Threads
+    nlohmann_json::nlohmann_json)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)

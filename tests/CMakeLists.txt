@@ -101,7 +101,7 @@ target_compile_definitions(phantom_bake_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE
 gtest_discover_tests(phantom_bake_tests DISCOVERY_TIMEOUT 60)
 
 # Calibration and AprilTag detection against real photos (tests/data/apriltag, tests/data/calib).
-add_executable(phantom_track_tests track/pose_test.cpp track/trace_test.cpp track/track_test.cpp
+add_executable(phantom_track_tests track/pose_test.cpp track/storage_shape_test.cpp track/trace_test.cpp track/track_test.cpp
   track/undistort_map_test.cpp)
 target_link_libraries(phantom_track_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_calib3d GTest::gtest_main)
 target_compile_definitions(phantom_track_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

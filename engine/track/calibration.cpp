@@ -1,56 +1,31 @@
 #include "engine/track/calibration.h"
 
 #include "engine/io/atomic_file.h"
+#include "engine/track/storage_text.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace phantom::track {
-namespace {
-
-// OpenCV allocates a matrix of the rows and cols a file states before it reads the data (a
-// damaged count asked for 48 GB; found by tests/fuzz): they are checked first.
-constexpr int kMaxCalibrationMatrixSide = 16;
-
-void checkMatrixNode(const cv::FileNode& node, const std::string& name, const std::string& field) {
-    if (node.empty()) return;
-    const bool sized = node.isMap() && node["rows"].isInt() && node["cols"].isInt() &&
-                       static_cast<int>(node["rows"]) >= 1 && static_cast<int>(node["cols"]) >= 1 &&
-                       static_cast<int>(node["rows"]) <= kMaxCalibrationMatrixSide &&
-                       static_cast<int>(node["cols"]) <= kMaxCalibrationMatrixSide;
-    if (!sized) {
-        throw CalibrationError("calibration '" + name + "': " + field + " is not an opencv-matrix with rows and cols from 1 to " +
-                               std::to_string(kMaxCalibrationMatrixSide));
-    }
-}
-
-}  // namespace
 
 Calibration readCalibration(const std::filesystem::path& path) {
     const std::string name = path.string();
-    if (!std::filesystem::exists(path)) throw CalibrationError("cannot open calibration '" + name + "'");
-    cv::FileStorage file;
-    // OpenCV's parsers throw cv::Exception, and on some damaged files the standard library's
-    // exceptions (std::length_error; found by tests/fuzz).
-    try {
-        file.open(name, cv::FileStorage::READ);
-    } catch (const std::exception& error) {
-        throw CalibrationError("cannot parse calibration '" + name + "': " + error.what());
-    }
-    if (!file.isOpened()) throw CalibrationError("cannot parse calibration '" + name + "'");
+    cv::FileStorage file = openStorageText(path, "calibration");
     Calibration calibration;
     cv::Mat matrix, distortion;
     // OpenCV checks a matrix's rows, cols and data against each other while reading it, and
     // throws its own exception when they disagree (found by tests/fuzz).
     try {
-        checkMatrixNode(file["camera_matrix"], name, "camera_matrix");
-        checkMatrixNode(file["distortion_coefficients"], name, "distortion_coefficients");
+        checkStoredMatrixSize(file["camera_matrix"], "calibration '" + name + "': camera_matrix");
+        checkStoredMatrixSize(file["distortion_coefficients"], "calibration '" + name + "': distortion_coefficients");
         file["camera_matrix"] >> matrix;
         file["distortion_coefficients"] >> distortion;
         if (!file["image_width"].empty()) file["image_width"] >> calibration.width;
         if (!file["image_height"].empty()) file["image_height"] >> calibration.height;
         if (!file["avg_reprojection_error"].empty()) file["avg_reprojection_error"] >> calibration.rmsError;
+    } catch (const CalibrationError&) {
+        throw;
     } catch (const cv::Exception& error) {
         throw CalibrationError("cannot parse calibration '" + name + "': " + error.err);
     } catch (const std::exception& error) {

@@ -2,6 +2,7 @@
 
 #include "engine/io/atomic_file.h"
 #include "engine/track/camera_projection.h"
+#include "engine/track/storage_text.h"
 
 #include <cmath>
 #include <set>
@@ -27,10 +28,11 @@ bool allFinite(const cv::Mat& matrix) {
 cv::Mat readMatrix(const cv::FileStorage& file, const std::string& name, const std::string& field) {
     const cv::FileNode node = file[field];
     if (node.empty()) throw CalibrationError("stereo calibration '" + name + "' has no " + field);
+    if (node.isMap()) checkStoredMatrixSize(node, where(name, field));
     cv::Mat matrix;
     try {
         node >> matrix;
-    } catch (const cv::Exception&) {
+    } catch (const std::exception&) {
         throw CalibrationError(where(name, field) + " is not a matrix (!!opencv-matrix)");
     }
     if (matrix.empty()) throw CalibrationError(where(name, field) + " is not a matrix (!!opencv-matrix)");
@@ -115,15 +117,7 @@ void validateStereoCalibration(const StereoCalibration& c, const std::string& na
 
 StereoCalibration readStereoCalibration(const std::filesystem::path& path) {
     const std::string name = path.string();
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error)) throw CalibrationError("cannot open stereo calibration '" + name + "'");
-    cv::FileStorage file;
-    try {
-        file.open(name, cv::FileStorage::READ);
-    } catch (const cv::Exception& e) {
-        throw CalibrationError("cannot parse stereo calibration '" + name + "': " + e.what());
-    }
-    if (!file.isOpened()) throw CalibrationError("cannot parse stereo calibration '" + name + "'");
+    cv::FileStorage file = openStorageText(path, "stereo calibration");
     StereoCalibration c;
     c.left.width = c.right.width = readPositive(file, name, "image_width");
     c.left.height = c.right.height = readPositive(file, name, "image_height");
