@@ -30,6 +30,21 @@ struct NotANumber {
     std::string text;
 };
 
+// A damaged value as a message may show it: bytes outside printable ASCII as \xNN.
+std::string printable(const std::string& text) {
+    static const char digits[] = "0123456789abcdef";
+    std::string shown;
+    for (const char c : text.substr(0, 40)) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte < 0x7f) {
+            shown += c;
+        } else {
+            shown += {'\\', 'x', digits[byte >> 4], digits[byte & 15]};
+        }
+    }
+    return shown;
+}
+
 // Walks the body value by value (lists by their counts) and throws when it ends before the last
 // element: the importer fills a cut-off file's missing faces silently.
 class BodyWalk {
@@ -64,9 +79,11 @@ private:
             if (!token(&text)) return false;
             // The importer throws on a value that is not a number and leaks the mesh it was
             // building (found by tests/fuzz): refused here instead.
+            // The whole token must be the number: strtod stops at a NUL byte inside it (found by
+            // tests/fuzz: "\0\x0e0.05" passed as the empty number before it).
             char* end = nullptr;
             std::strtod(text.c_str(), &end);
-            if (*end != '\0') throw NotANumber{text};
+            if (end != text.c_str() + text.size()) throw NotANumber{text};
             return true;
         }
         if (body_.size() - offset_ < size) return false;
@@ -111,10 +128,12 @@ uint64_t typeSize(const std::string& type, const std::filesystem::path& path) {
 void checkPlyCounts(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
-    if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
+    if (!std::getline(in, line) || line.size() < 3) return;
+    // The importer takes a file starting "ply", in any case, for a PLY file whatever follows on the
+    // line, and then read a damaged header for over 10 s (found by tests/fuzz; "plY" was the second).
+    const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+    if (lower(line[0]) != 'p' || lower(line[1]) != 'l' || lower(line[2]) != 'y') return;
     const std::string name = path.string();
-    // The importer takes a file starting "ply" for a PLY file whatever follows on the line, and
-    // then read a damaged header for over 10 s (found by tests/fuzz).
     if (line != "ply" && line != "ply\r") {
         throw MeshError("mesh '" + name + "': its first line is '" + line.substr(0, 40) + "', not the 'ply' a PLY file starts with");
     }
@@ -203,7 +222,7 @@ void checkPlyCounts(const std::filesystem::path& path) {
             try {
                 whole = walk.element(e);
             } catch (const NotANumber& value) {
-                throw MeshError("mesh '" + name + "': " + e.name + " " + std::to_string(i) + " holds '" + value.text +
+                throw MeshError("mesh '" + name + "': " + e.name + " " + std::to_string(i) + " holds '" + printable(value.text) +
                                 "', not a number");
             }
             if (!whole) {
