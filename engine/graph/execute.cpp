@@ -14,7 +14,9 @@ namespace phantom::graph {
 namespace {
 
 constexpr uint64_t kWaitSliceNs = 100'000'000;    // the watcher re-checks for shutdown this often
-constexpr uint64_t kFrameTimeoutNs = 20'000'000'000;  // a frame that takes longer is a hung GPU
+// A frame that takes longer is a hung GPU. A software rasterizer's first frame under validation,
+// which compiles every pipeline, took over 20 s on a 2-core machine shared with builds.
+constexpr uint64_t kFrameTimeoutNs = 60'000'000'000;
 
 uint8_t capsOf(VkQueueFlags flags) {
     uint8_t caps = 0;
@@ -309,7 +311,8 @@ void Executor::retire(Slot& slot) {
                "passes failed; the frame's last is '" + (compiled_.passes.empty() ? std::string() : compiled_.passes.back().name) + "')";
     };
     if (result == VK_TIMEOUT) {
-        throw vk::DeviceLost(where() + ": it did not complete within 20 s", VK_ERROR_DEVICE_LOST);
+        throw vk::DeviceLost(where() + ": it did not complete within " + std::to_string(kFrameTimeoutNs / 1'000'000'000) + " s",
+                             VK_ERROR_DEVICE_LOST);
     }
     try {
         vk::check(result, "vkWaitSemaphores");
