@@ -28,10 +28,12 @@ Refusal readSceneInput(Bytes bytes);
 Refusal readMeshInput(Bytes bytes, const std::string& extension);
 // readBakeFile, then describe: BakeFileError.
 Refusal readBakeInput(Bytes bytes);
-// loadProbe of a file with this extension (".exr", ".hdr"): ProbeError.
+// loadProbe of a file with this extension (".exr", ".hdr", ".pfm"): ProbeError.
 Refusal readProbeInput(Bytes bytes, const std::string& extension);
 // readCalibration of a .yml file: CalibrationError.
 Refusal readCalibrationInput(Bytes bytes);
+// readStereoCalibration of a .yml file: CalibrationError.
+Refusal readStereoCalibrationInput(Bytes bytes);
 // The command line of phantom-hmd, phantom-bake or phantom-trace (the first byte picks one, mod
 // 3), one argument per line, parsed by that program's CLI11 set-up without running: CLI11's
 // parse errors.

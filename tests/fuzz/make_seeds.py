@@ -242,6 +242,48 @@ def cli_seeds():
         out("cli", name, bytes([program]) + "\n".join(arguments).encode())
 
 
-for target in ("scene", "mesh_obj", "mesh_ply", "mesh_gltf", "bake_file", "probe_exr", "probe_hdr", "calibration", "cli"):
+def pfm_seeds():
+    _, w, h, rows = radiance_decode((data / "hdr/probulator_uffizi.hdr").read_bytes())
+    f = 16  # 256x128 -> 16x8, box filtered
+    small = []
+    for y in range(h // f):
+        row = []
+        for x in range(w // f):
+            acc = [0.0] * 3
+            for dy in range(f):
+                for dx in range(f):
+                    acc = [a + b for a, b in zip(acc, rgbe_float(rows[y * f + dy][x * f + dx]))]
+            row.append([a / (f * f) for a in acc])
+        small.append(row)
+    # PFM stores rows bottom to top; a negative scale means little-endian.
+    rgb = b"".join(struct.pack("<3f", *px) for row in reversed(small) for px in row)
+    out("probe_pfm", "uffizi_16x8_rgb_le.pfm", b"PF\n%d %d\n-1.0\n" % (w // f, h // f) + rgb)
+    grey = b"".join(struct.pack(">f", sum(px) / 3) for row in reversed(small) for px in row)
+    out("probe_pfm", "uffizi_16x8_grey_be.pfm", b"Pf\n%d %d\n1.0\n" % (w // f, h // f) + grey)
+
+
+def stereo_calibration_seeds():
+    # OpenCV's stereo_calib sample's intrinsics of its left/right set, with an R and T of the kind
+    # stereoCalibrate gives for it, as engine/track/stereo_calibration.h reads them.
+    fields = [("M1", 3, 3, [534.80326845051309, 0, 335.68643204394891, 0, 534.80326845051309, 240.66183054066337, 0, 0, 1]),
+              ("D1", 1, 5, [0.29589439552724328, -1.0354662043042675, 0, 0, 0]),
+              ("M2", 3, 3, [534.80326845051309, 0, 334.55744527912015, 0, 534.80326845051309, 242.05324573376600, 0, 0, 1]),
+              ("D2", 1, 5, [-0.16916358306948096, -0.11214173641213163, 0, 0, 0]),
+              ("R", 3, 3, [1, 0, 0, 0, 1, 0, 0, 0, 1]),
+              ("T", 3, 1, [-0.033, 0.0001, 0.0002])]
+    yml = "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+    xml = '<?xml version="1.0"?>\n<opencv_storage>\n<image_width>640</image_width>\n<image_height>480</image_height>\n'
+    for name, r, c, values in fields:
+        text = ", ".join(repr(float(v)) for v in values)
+        yml += f"{name}: !!opencv-matrix\n   rows: {r}\n   cols: {c}\n   dt: d\n   data: [ {text} ]\n"
+        xml += (f'<{name} type_id="opencv-matrix"><rows>{r}</rows><cols>{c}</cols><dt>d</dt>\n'
+                f'<data>{" ".join(repr(float(v)) for v in values)}</data></{name}>\n')
+    out("stereo_calibration", "stereo.yml", yml + "rms_left: 0.2\nrms_right: 0.3\n")
+    out("stereo_calibration", "stereo.xml", xml + "</opencv_storage>\n")
+
+
+for target in ("scene", "mesh_obj", "mesh_ply", "mesh_gltf", "bake_file", "probe_exr", "probe_hdr", "probe_pfm", "calibration",
+               "stereo_calibration", "cli"):
     shutil.rmtree(corpus / target, ignore_errors=True)
 scene_seeds(); obj_seeds(); ply_seeds(); gltf_seeds(); bake_seeds(); hdr_seeds(); exr_seeds(); calibration_seeds(); cli_seeds()
+pfm_seeds(); stereo_calibration_seeds()

@@ -36,7 +36,9 @@ const std::map<std::string, Reader>& readers() {
         {"bake_file", {readBakeInput, inputFile(".bake").string()}},
         {"probe_exr", {[](Bytes b) { return readProbeInput(b, ".exr"); }, inputFile(".exr").string()}},
         {"probe_hdr", {[](Bytes b) { return readProbeInput(b, ".hdr"); }, inputFile(".hdr").string()}},
+        {"probe_pfm", {[](Bytes b) { return readProbeInput(b, ".pfm"); }, inputFile(".pfm").string()}},
         {"calibration", {readCalibrationInput, inputFile(".yml").string()}},
+        {"stereo_calibration", {readStereoCalibrationInput, inputFile(".stereo.yml").string()}},
         {"cli", {parseCommandLineInput, ""}},
     };
     return all;

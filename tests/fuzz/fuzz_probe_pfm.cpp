@@ -1,0 +1,3 @@
+#include "tests/fuzz/fuzz_target.h"
+
+PHANTOM_FUZZ_TARGET(phantom::fuzz::readProbeInput(bytes, ".pfm"))
