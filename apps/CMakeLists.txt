@@ -6,18 +6,24 @@ target_link_libraries(phantom_cli_options PUBLIC CLI11::CLI11)
 add_library(phantom_app_common STATIC
   common/cli.cpp
   common/frame_bounds.cpp
-  common/png.cpp)
+  common/png.cpp
+  common/progress.cpp)
 target_include_directories(phantom_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_app_common PUBLIC phantom_cli_options phantom_vk phantom_io PRIVATE PkgConfig::STB)
 
 add_library(phantom_hmd_lib STATIC
   phantom-hmd/demo_frame.cpp
+  phantom-hmd/frame_output.cpp
+  phantom-hmd/frame_sequence_output.cpp
+  phantom-hmd/frame_writer.cpp
   phantom-hmd/output_slots.cpp
   phantom-hmd/run_fault.cpp
   phantom-hmd/resident_memory.cpp
   phantom-hmd/run_stats.cpp
-  phantom-hmd/stop_signal.cpp)
-target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json)
+  phantom-hmd/stop_signal.cpp
+  phantom-hmd/video_output.cpp)
+target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common nlohmann_json::nlohmann_json
+  PRIVATE opencv_videoio opencv_imgproc OpenEXR::OpenEXR)
 
 # The scene runtime: capture, tracking, and the scene's frame (OpenCV and the engine's loaders).
 add_library(phantom_scene_runtime STATIC

@@ -247,3 +247,21 @@ if(NOT PHANTOM_SANITIZE)
 endif()
 
 add_subdirectory(fuzz)
+
+# --video and --frames-out (issue 10, point 3): the files read back through OpenCV and OpenEXR.
+add_executable(phantom_hmd_output_tests apps/hmd_output_test.cpp)
+target_include_directories(phantom_hmd_output_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_hmd_output_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+  opencv_core opencv_imgcodecs opencv_videoio)
+target_compile_definitions(phantom_hmd_output_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>")
+add_dependencies(phantom_hmd_output_tests phantom-hmd)
+gtest_discover_tests(phantom_hmd_output_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
+
+# Progress lines (issue 10, point 6) on a pseudo-terminal and in a file.
+add_executable(phantom_progress_tests apps/progress_test.cpp)
+target_include_directories(phantom_progress_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_progress_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(phantom_progress_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_BUNNY="${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/probulator_bunny.obj")
+add_dependencies(phantom_progress_tests phantom-hmd phantom-bake)
+gtest_discover_tests(phantom_progress_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 #include "apps/phantom-bake/bake_command.h"
 
 #include "apps/common/cli_options.h"
+#include "apps/common/progress.h"
 
 #include "engine/bake/transfer_bake.h"
 #include "engine/bake/transfer_file.h"
@@ -12,7 +13,6 @@
 #include <future>
 #include <regex>
 #include <thread>
-#include <unistd.h>
 
 namespace phantom::apps {
 namespace {
@@ -41,23 +41,24 @@ ShardRange shardRange(const std::string& text, size_t vertices, const std::strin
     return range;
 }
 
-// A progress line on a terminal (rate and ETA), nothing otherwise; runs `work` meanwhile.
+// The progress line (apps/common/progress.h): vertices done, rays per second, time left; runs
+// `work` meanwhile.
 template <typename Work>
-auto withProgress(const bake::BakeProgress& progress, size_t total, Work&& work) {
+auto withProgress(const bake::BakeProgress& progress, size_t total, bool quiet, Work&& work) {
     auto future = std::async(std::launch::async, std::forward<Work>(work));
-    const bool terminal = ::isatty(STDERR_FILENO);
-    const auto start = std::chrono::steady_clock::now();
-    while (future.wait_for(std::chrono::milliseconds(200)) != std::future_status::ready) {
-        if (!terminal) continue;
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double done = static_cast<double>(progress.verticesDone.load());
-        const double fraction = total ? done / static_cast<double>(total) : 1.0;
-        const double eta = done > 0 ? seconds * (static_cast<double>(total) - done) / done : 0.0;
-        const int bar = static_cast<int>(fraction * 30);
-        std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %.3g Mrays/s  ETA %.0f s ", bar, "##############################", 30 - bar,
-                     "", 100 * fraction, static_cast<double>(progress.rays.load()) / std::max(seconds, 1e-9) / 1e6, eta);
-    }
-    if (terminal) std::fprintf(stderr, "\r%70s\r", "");
+    ProgressLine line(quiet);
+    do {
+        if (!line.due()) continue;
+        const double seconds = line.elapsed();
+        const size_t done = progress.verticesDone.load();
+        const double left = done > 0 ? seconds * static_cast<double>(total - std::min(done, total)) / static_cast<double>(done) : -1.0;
+        char text[128];
+        std::snprintf(text, sizeof text, "vertices %zu/%zu (%.1f%%)  %.3g Mrays/s  %s left", done, total,
+                      total ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
+                      static_cast<double>(progress.rays.load()) / std::max(seconds, 1e-9) / 1e6, formatSeconds(left).c_str());
+        line.show(text);
+    } while (future.wait_for(std::chrono::milliseconds(200)) != std::future_status::ready);
+    line.clear();
     return future.get();
 }
 
@@ -85,6 +86,7 @@ void addBakeOptions(CLI::App& app, BakeCommandOptions& options) {
     app.add_option("--threads", options.threads,
                    "worker threads, at most " + std::to_string(kMaxBakeThreads) + " (0: all cores); the result does not depend on it")
         ->check(CLI::Range(0u, kMaxBakeThreads));
+    app.add_flag("--quiet", options.quiet, "no progress line on stderr (it is shown only when stderr is a terminal)");
     app.add_option("--receiver", options.receiver, "bake the shadow ratios of this receiver mesh under MESH instead");
     app.add_option("--shard", options.shard, "bake only shard I of N (I counted from 0); join with `merge`")
         ->check(CLI::Validator(
@@ -138,7 +140,7 @@ int runBake(const BakeCommandOptions& options) {
         h.vertexCount = range.vertices;
         h.shardIndex = range.index;
         h.shardCount = range.count;
-        file.payload = withProgress(progress, range.vertices, [&] {
+        file.payload = withProgress(progress, range.vertices, options.quiet, [&] {
             return bake::bakeTransfer(object, {&object}, bakeOptions, range.first, range.vertices, &progress);
         });
     } else {
@@ -159,7 +161,7 @@ int runBake(const BakeCommandOptions& options) {
         h.vertexCount = range.vertices;
         h.shardIndex = range.index;
         h.shardCount = range.count;
-        const auto [with, without] = withProgress(progress, 2 * range.vertices, [&] {
+        const auto [with, without] = withProgress(progress, 2 * range.vertices, options.quiet, [&] {
             return std::pair{bake::bakeTransfer(receiver, {&object}, bakeOptions, range.first, range.vertices, &progress),
                              bake::bakeTransfer(receiver, {}, bakeOptions, range.first, range.vertices, &progress)};
         });

@@ -26,6 +26,7 @@ struct BakeCommandOptions {
     unsigned threads = 0;
     uint32_t bounces = 1;
     float albedo = 0.7f;
+    bool quiet = false;  // no progress line
 };
 
 struct MergeCommandOptions {

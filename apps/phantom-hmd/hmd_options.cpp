@@ -24,6 +24,19 @@ void addHmdOptions(CLI::App& app, HmdOptions& options) {
     app.add_option("--out", options.out, "directory for the output image(s)");
     app.add_option("--stats", options.stats, "write frame and per-pass GPU timings as JSON");
     app.add_option("--dump-graph", options.dumpGraph, "write the compiled frame graph (.dot: Graphviz, else text)");
+    app.add_option("--video", options.frameOutput.video, "write every frame into this MP4 (H.264, else MPEG-4)")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return text.size() > 4 && text.ends_with(".mp4") ? std::string() : "'" + text + "' does not end in .mp4";
+            },
+            "FILE.mp4"));
+    auto* framesOut = app.add_option("--frames-out", options.frameOutput.framesOut,
+                                     "write every frame into this directory as frame_000000.png, ... (or .exr)");
+    app.add_option("--frames-format", options.frameOutput.framesFormat,
+                   "png: the sRGB 8-bit output; exr: linear half floats (OpenEXR) (default png)")
+        ->check(CLI::IsMember({"png", "exr"}))
+        ->needs(framesOut);
+    app.add_flag("--quiet", options.quiet, "no progress line on stderr (it is shown only when stderr is a terminal)");
     auto* stereo = app.add_flag("--stereo", options.stereo, "two views rendered with multiview");
     app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices (index, name, type) and exit");
     auto* scene = app.add_option("--scene", options.scene, "run a scene file (docs/scene-format.md)");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "apps/common/cli_options.h"
+#include "apps/phantom-hmd/frame_output.h"
 #include "apps/phantom-hmd/stereo_input.h"
 #include "engine/track/tag_detector.h"
 
@@ -25,6 +26,8 @@ struct HmdOptions {
     std::string out = "phantom-out";
     std::string stats;
     std::string dumpGraph;
+    FrameOutputOptions frameOutput;
+    bool quiet = false;  // no progress line
     bool stereo = false;
     StereoInputOptions stereoInput;
     bool listDevices = false;

@@ -3,7 +3,9 @@
 #include "apps/common/png.h"
 #include "apps/common/cli.h"
 #include "apps/common/frame_bounds.h"
+#include "apps/common/progress.h"
 #include "apps/phantom-hmd/demo_frame.h"
+#include "apps/phantom-hmd/frame_output.h"
 #include "apps/phantom-hmd/run_fault.h"
 #include "apps/phantom-hmd/hmd_options.h"
 #include "apps/phantom-hmd/run_stats.h"
@@ -20,6 +22,8 @@
 namespace {
 
 using namespace phantom;
+
+constexpr double kDemoFps = 30.0;  // the frame rate of the demo's --video
 
 const char* deviceTypeName(VkPhysicalDeviceType type) {
     switch (type) {
@@ -67,6 +71,7 @@ int run(const apps::HmdOptions& options, const apps::DemoSize& size) {
     executor.setGraph(demo.buildGraph());
     if (!options.dumpGraph.empty()) apps::writeGraphDump(options.dumpGraph, executor);
 
+    apps::FrameOutput frameOutput(options.frameOutput, size.width, size.height, size.views, kDemoFps, options.framesInFlight);
     apps::RunStats stats(options.frames);
     std::map<uint64_t, std::chrono::steady_clock::time_point> captured;
     auto collect = [&] {
@@ -78,13 +83,17 @@ int run(const apps::HmdOptions& options, const apps::DemoSize& size) {
     uint32_t lastSlot = 0, rendered = 0;
     std::optional<apps::RunFault> fault;
     apps::catchStopSignals();
+    apps::ProgressLine progress(options.quiet);
     for (; rendered < options.frames && (rendered == 0 || !apps::stopSignal()); ++rendered) {
         try {
             const uint32_t slot = executor.beginFrame();
+            frameOutput.slotBegun(slot, demo.readback(slot));
             collect();
             captured[executor.frameIndex()] = demo.prepare(executor, slot, executor.frameIndex());
             executor.submitFrame();
+            frameOutput.slotSubmitted(slot);
             lastSlot = slot;
+            if (progress.due()) progress.show(apps::framesProgress(rendered + 1, options.frames, progress.elapsed()));
         } catch (const vk::Error& error) {
             fault = apps::faultOf(error);
             break;
@@ -92,12 +101,15 @@ int run(const apps::HmdOptions& options, const apps::DemoSize& size) {
     }
     apps::finishFrames(executor, fault);
     collect();
+    progress.clear();
+    frameOutput.finish([&](uint32_t slot) { return demo.readback(slot); }, !(fault && fault->deviceLost()));
 
     const bool frameWritten = rendered > 0 && !(fault && fault->deviceLost());
     if (frameWritten) writeOutputImages(options.out, size, demo.readback(lastSlot));
     if (!options.stats.empty()) {
         nlohmann::json json = stats.toJson(context.deviceName(), size.width, size.height, size.views, executor);
         if (fault) json["fault"] = apps::faultJson(*fault, rendered);
+        if (const nlohmann::json written = frameOutput.stats(); !written.is_null()) json["frame_output"] = written;
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
         std::printf("stats written to %s\n", options.stats.c_str());
     }
@@ -120,6 +132,7 @@ int main(int argc, char** argv) {
         if (options.listDevices) return listDevices();
         apps::checkOutputFile("--stats", options.stats);
         apps::checkOutputFile("--dump-graph", options.dumpGraph);
+        apps::checkOutputFile("--video", options.frameOutput.video);
         if (!options.scene.empty()) {
             if (options.stereo) {
                 // The stereo input is opened and checked against its calibration before the refusal.
@@ -128,6 +141,8 @@ int main(int argc, char** argv) {
             }
             apps::SceneRunOptions run{options.device, options.scene, options.input, options.frames, options.framesInFlight,
                                       options.paceFps, options.out, options.stats, options.dumpGraph, {}, std::nullopt};
+            run.frameOutput = options.frameOutput;
+            run.quiet = options.quiet;
             apps::SceneOverrides& o = run.overrides;
             o.calib = options.calib;
             if (app.count("--quality")) o.quality = options.quality;

@@ -2,6 +2,7 @@
 
 #include "apps/common/frame_bounds.h"
 #include "apps/common/png.h"
+#include "apps/common/progress.h"
 #include "apps/phantom-hmd/input_loss.h"
 #include "apps/phantom-hmd/run_fault.h"
 #include "apps/phantom-hmd/run_stats.h"
@@ -305,6 +306,8 @@ int runScene(const SceneRunOptions& options) {
         }
     };
     const double playbackFps = options.paceFps > 0 ? options.paceFps : kFilePlaybackFps;
+    FrameOutput frameOutput(options.frameOutput, frame.width(), frame.height(), 1, playbackFps, options.framesInFlight);
+    ProgressLine progress(options.quiet);
     uint32_t rendered = 0, lastSlot = 0;
     std::optional<std::chrono::steady_clock::time_point> firstCapture;
     const auto runStart = std::chrono::steady_clock::now();
@@ -345,6 +348,7 @@ int runScene(const SceneRunOptions& options) {
             recompiles += executor.updateGraph(frame.buildGraph(state)) ? 1 : 0;
 
             const uint32_t slot = executor.beginFrame();
+            frameOutput.slotBegun(slot, frame.readback(slot));
             collect();
             latches.complete(slot, frame);
             captured[executor.frameIndex()] = camera->captureTime;
@@ -366,16 +370,20 @@ int runScene(const SceneRunOptions& options) {
                 frame.latch(slot, latch);
                 latches.latched(slot, {camera->sequence, built.poseSequence, pose.poseSequence});
             });
+            frameOutput.slotSubmitted(slot);
             lastSlot = slot;
         } catch (const vk::Error& error) {
             fault = faultOf(error);
             break;
         }
         ++rendered;
+        if (progress.due()) progress.show(framesProgress(rendered, options.frames, progress.elapsed()));
         if (!inputLoss.keepGoing(*camera, seconds, status)) break;
     }
     finishFrames(executor, fault);
     collect();
+    progress.clear();
+    frameOutput.finish([&](uint32_t slot) { return frame.readback(slot); }, !(fault && fault->deviceLost()));
     for (uint32_t slot = 0; slot < executor.framesInFlight(); ++slot) latches.complete(slot, frame);
     const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
     tracking.latest();  // an error of the frame tracked last
@@ -402,6 +410,7 @@ int runScene(const SceneRunOptions& options) {
         json["tracking"]["dropped"] = capture.dropped();
         json["input"] = inputLoss.toJson();
         if (fault) json["fault"] = faultJson(*fault, rendered);
+        if (const nlohmann::json written = frameOutput.stats(); !written.is_null()) json["frame_output"] = written;
         json["camera_state"] = latches.json();
         json["graph"] = {{"compiles", executor.compileCount()},
                          {"slot_allocations", executor.slotAllocations()},

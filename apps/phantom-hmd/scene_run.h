@@ -5,6 +5,7 @@
 #pragma once
 
 #include "apps/common/cli.h"
+#include "apps/phantom-hmd/frame_output.h"
 #include "apps/phantom-hmd/input_loss.h"
 
 #include <cstdint>
@@ -46,7 +47,9 @@ struct SceneRunOptions {
     // by design), Latest for a live camera or a file played --pace'd as one.
     std::optional<TrackingWait> trackingWait;
     int trackingNice = 10;  // the tracking thread's nice value above the renderer's with Latest (TrackingThreadOptions)
-    InputLossOptions inputLoss;  // what a camera that goes away mid-run does (input_loss.h)
+    InputLossOptions inputLoss{};  // what a camera that goes away mid-run does (input_loss.h)
+    FrameOutputOptions frameOutput{};  // --video, --frames-out
+    bool quiet = false;                // no progress line
 };
 
 int runScene(const SceneRunOptions& options);

@@ -37,18 +37,13 @@ void syncDirectory(const std::filesystem::path& path) {
 
 }  // namespace
 
-void writeThroughTemporary(const std::filesystem::path& path,
-                           const std::function<void(const std::filesystem::path& temporary)>& write) {
-    // The extension stays last: some writers pick their format by it.
+std::filesystem::path temporaryPathFor(const std::filesystem::path& path) {
     std::filesystem::path temporary = path;
     temporary.replace_extension(".tmp" + std::to_string(::getpid()) + path.extension().string());
-    try {
-        write(temporary);
-    } catch (...) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw;
-    }
+    return temporary;
+}
+
+void commitTemporary(const std::filesystem::path& temporary, const std::filesystem::path& path) {
     std::error_code error;
     std::filesystem::rename(temporary, path, error);
     if (error) {
@@ -57,6 +52,19 @@ void writeThroughTemporary(const std::filesystem::path& path,
         throw std::runtime_error("cannot write '" + path.string() + "': renaming its temporary: " + error.message());
     }
     syncDirectory(path);
+}
+
+void writeThroughTemporary(const std::filesystem::path& path,
+                           const std::function<void(const std::filesystem::path& temporary)>& write) {
+    const std::filesystem::path temporary = temporaryPathFor(path);
+    try {
+        write(temporary);
+    } catch (...) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw;
+    }
+    commitTemporary(temporary, path);
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::span<const char> bytes) {

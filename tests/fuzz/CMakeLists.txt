@@ -16,6 +16,7 @@ set(PHANTOM_FUZZ_CLI cli_input.cpp phantom_fuzz_cli)
 # The three programs' CLI11 set-ups, without their main(): parsing needs no device.
 add_library(phantom_fuzz_cli STATIC
   ${PROJECT_SOURCE_DIR}/apps/common/cli_options.cpp
+  ${PROJECT_SOURCE_DIR}/apps/common/progress.cpp
   ${PROJECT_SOURCE_DIR}/apps/phantom-bake/bake_cli.cpp
   ${PROJECT_SOURCE_DIR}/apps/phantom-bake/bake_command.cpp
   ${PROJECT_SOURCE_DIR}/apps/phantom-bake/probe_command.cpp
