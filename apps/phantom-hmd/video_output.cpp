@@ -63,11 +63,21 @@ void VideoOutput::write(const HostFrame& frame) {
 void VideoOutput::finish() {
     // Release writes the container's index (the MP4 'moov' box): without it the file does not play.
     writer_.release();
-    std::error_code error;
-    if (frames_ == 0 || !std::filesystem::exists(temporary_, error) || std::filesystem::file_size(temporary_, error) == 0) {
+    // VideoWriter reports no write error (a full disk, a file system gone), so the file is read
+    // back: it is whole when its index holds every frame written.
+    double indexed = 0;
+    {
+        cv::VideoCapture check(temporary_.string(), cv::CAP_FFMPEG);
+        if (check.isOpened()) indexed = check.get(cv::CAP_PROP_FRAME_COUNT);
+    }
+    if (frames_ == 0 || indexed != static_cast<double>(frames_)) {
+        std::error_code error;
+        const std::filesystem::path directory = temporary_.has_parent_path() ? temporary_.parent_path() : ".";
+        const std::filesystem::space_info space = std::filesystem::space(directory, error);
         std::filesystem::remove(temporary_, error);
-        throw std::runtime_error("--video '" + path_.string() + "': the encoder wrote no video for " +
-                                 std::to_string(frames_) + " frames");
+        throw std::runtime_error("cannot write '" + path_.string() + "': its video holds " +
+                                 std::to_string(static_cast<uint64_t>(indexed)) + " of the " + std::to_string(frames_) +
+                                 " frames encoded (" + std::to_string(space.available) + " bytes left on its disk)");
     }
     io::commitTemporary(temporary_, path_);
     finished_ = true;

@@ -1,7 +1,7 @@
 // A disk that fills while a program writes its outputs: on a 64 KiB tmpfs filled up to a few KiB,
-// each writer (the frame PNG, the stats JSON, a bake file, merged shards) must fail with exit 1,
-// name the file and the system's reason, and leave neither a partial file under the final name nor
-// its temporary. Needs root to mount; skipped otherwise.
+// each writer (the frame PNG, the stats JSON, --video, --frames-out, a bake file, merged shards)
+// must fail with exit 1, name the file and the system's reason, and leave neither a partial file
+// under the final name nor its temporary. Needs root to mount; skipped otherwise.
 #include "tests/apps/run_program.h"
 
 #include <gtest/gtest.h>
@@ -71,6 +71,26 @@ TEST_F(SmallDisk, FramePngIsRefusedByName) {
     // 1024x768 of the demo's gradient and triangle encodes to about 35 KB, well over the 4 KiB left.
     const SplitRun run = runProgramSplit(PHANTOM_HMD_PATH, "--device llvmpipe --frames 2 --size 1024x768 --out '" + out.string() + "'", dir_);
     expectFullDiskError(run, out / "frame.png");
+}
+
+TEST_F(SmallDisk, VideoIsRefusedByName) {
+    mountFull("video");
+    const fs::path video = disk_ / "demo.mp4";
+    // Ten frames of 1024x768 take far more than the 4 KiB left; VideoWriter itself reports no
+    // write error, so this is the check of the file read back before its rename.
+    const SplitRun run = runProgramSplit(PHANTOM_HMD_PATH, "--device llvmpipe --frames 10 --size 1024x768 --out out --video '" +
+                                                               video.string() + "'", dir_);
+    EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+    EXPECT_NE(run.err.find("cannot write '" + video.string() + "'"), std::string::npos) << run.err;
+    expectNothingWritten();
+}
+
+TEST_F(SmallDisk, FrameSequenceIsRefusedByName) {
+    mountFull("frames");
+    const fs::path frames = disk_ / "frames";
+    const SplitRun run = runProgramSplit(PHANTOM_HMD_PATH, "--device llvmpipe --frames 2 --size 1024x768 --out out --frames-out '" +
+                                                               frames.string() + "'", dir_);
+    expectFullDiskError(run, frames / "frame_000000.png");
 }
 
 TEST_F(SmallDisk, StatsJsonIsRefusedByName) {
