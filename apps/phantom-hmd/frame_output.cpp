@@ -11,7 +11,7 @@ namespace {
 
 // Host frames beyond the slots: an encoder that is slow now and then (a keyframe, a disk flush)
 // is absorbed here instead of in the render loop.
-constexpr uint32_t kSpareHostFrames = 4;
+constexpr uint32_t kSpareHostFrames = 8;
 
 }  // namespace
 

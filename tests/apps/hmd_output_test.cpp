@@ -100,6 +100,24 @@ TEST(HmdOutput, VideoHasTheFramesAskedForAndMatchesTheFrameSequence) {
     EXPECT_TRUE(temporariesIn(dir).empty());
 }
 
+// Stereo frames stand side by side, view 0 left: each half is that view's --out image exactly.
+TEST(HmdOutput, StereoFramesHoldTheViewsSideBySide) {
+    const fs::path dir = freshDirectory("hmd-output-stereo");
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --stereo --size 64x48 --frames 2 --frames-out frames --out out", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const cv::Mat pair = cv::imread((dir / "frames" / "frame_000001.png").string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(pair.cols, 128);
+    ASSERT_EQ(pair.rows, 48);
+    for (int view = 0; view < 2; ++view) {
+        const cv::Mat eye = cv::imread((dir / "out" / ("frame_view" + std::to_string(view) + ".png")).string(), cv::IMREAD_UNCHANGED);
+        ASSERT_EQ(eye.size(), cv::Size(64, 48));
+        EXPECT_EQ(cv::norm(pair(cv::Rect(64 * view, 0, 64, 48)), eye, cv::NORM_INF), 0.0) << "view " << view;
+    }
+    const cv::Mat left = cv::imread((dir / "out" / "frame_view0.png").string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat right = cv::imread((dir / "out" / "frame_view1.png").string(), cv::IMREAD_UNCHANGED);
+    EXPECT_GT(cv::norm(left, right, cv::NORM_INF), 0.0) << "the two views are the same image: the test would not see a swap";
+}
+
 float linearReference(uint8_t level) {
     const double c = level / 255.0;
     return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
