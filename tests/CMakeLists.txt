@@ -264,4 +264,4 @@ target_link_libraries(phantom_progress_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(phantom_progress_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
   PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_BUNNY="${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/probulator_bunny.obj")
 add_dependencies(phantom_progress_tests phantom-hmd phantom-bake)
-gtest_discover_tests(phantom_progress_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(phantom_progress_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
