@@ -33,15 +33,16 @@ void widenRow(const uint8_t* in, uint8_t* out, uint32_t width) {
 }  // namespace
 
 CameraStagingRing::CameraStagingRing(const vk::Context& context, uint32_t width, uint32_t height, uint32_t slots,
-                                     PixelLayout layout, uint32_t bytesPerTexel)
-    : width_(width), height_(height), layout_(layout), bytesPerTexel_(bytesPerTexel) {
+                                     PixelLayout layout, uint32_t bytesPerTexel, uint32_t views)
+    : width_(width), height_(height), layout_(layout), bytesPerTexel_(bytesPerTexel), views_(views) {
     if (width == 0 || height == 0) throw std::invalid_argument("camera staging ring: the frame size must not be zero");
+    if (views == 0) throw std::invalid_argument("camera staging ring: it needs at least one view");
     if (slots == 0) throw std::invalid_argument("camera staging ring: it needs at least one slot");
     if (bytesPerTexel != 4 && (bytesPerTexel != 3 || layout != PixelLayout::BGR8)) {
         throw std::invalid_argument("camera staging ring: " + std::string(layoutName(layout)) + " frames do not fit " +
                                     std::to_string(bytesPerTexel) + "-byte texels");
     }
-    const VkDeviceSize frameBytes = VkDeviceSize{width} * height * bytesPerTexel;
+    const VkDeviceSize frameBytes = VkDeviceSize{width} * height * bytesPerTexel * views;
     for (uint32_t i = 0; i < slots; ++i) {
         buffers_.emplace_back(context, vk::BufferInfo{frameBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::HostAccess::Upload, {}},
                               "camera_staging#" + std::to_string(i));
@@ -56,10 +57,14 @@ graph::BufferRef CameraStagingRing::import(graph::GraphBuilder& graph) {
     return ref;
 }
 
-void CameraStagingRing::write(uint32_t slot, const uint8_t* pixels, size_t rowBytes) {
+void CameraStagingRing::write(uint32_t slot, const uint8_t* pixels, size_t rowBytes, uint32_t view) {
     if (slot >= buffers_.size()) {
         throw std::invalid_argument("camera staging ring: slot " + std::to_string(slot) + " out of range (" +
                                     std::to_string(buffers_.size()) + " slots)");
+    }
+    if (view >= views_) {
+        throw std::invalid_argument("camera staging ring: view " + std::to_string(view) + " out of range (" +
+                                    std::to_string(views_) + " views)");
     }
     if (pixels == nullptr) throw std::invalid_argument("camera staging ring: the camera frame has no pixels");
     const size_t sourceRow = size_t{width_} * bytesPerPixel(layout_);
@@ -68,8 +73,8 @@ void CameraStagingRing::write(uint32_t slot, const uint8_t* pixels, size_t rowBy
                                     std::to_string(rowBytes) + " bytes are shorter than a " + std::to_string(width_) +
                                     "-pixel row (" + std::to_string(sourceRow) + " bytes)");
     }
-    auto* target = static_cast<uint8_t*>(buffers_[slot].mapped());
     const size_t targetRow = size_t{width_} * bytesPerTexel_;
+    auto* target = static_cast<uint8_t*>(buffers_[slot].mapped()) + view * targetRow * height_;
     const bool widen = targetRow != sourceRow;
     for (uint32_t y = 0; y < height_; ++y) {
         const uint8_t* in = pixels + y * rowBytes;

@@ -1,6 +1,7 @@
 #include "passes/composite.h"
 
 #include "engine/graph/execute.h"
+#include "passes/fullscreen_draw.h"
 
 #include <glm/glm.hpp>
 
@@ -50,16 +51,16 @@ ImageRef CompositePass::add(GraphBuilder& graph, ImageRef cameraLinear, BufferRe
         output = pass.write(output, Access::ColorAttachment, LoadOp::DontCare);
         return [this, camera = cameraLinear, triangle = vertices](PassContext& ctx) {
             const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, background_.handle());
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, background_.handle(ctx.viewMask));
             vk::DescriptorPush()
                 .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.view(camera),
                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.handle())
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             Push push{glm::mat4(1.0f), glm::vec4(1.0f)};
             vkCmdPushConstants(ctx.cmd, layout_.handle(), stages, 0, sizeof(push), &push);
-            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+            drawFullscreen(ctx.cmd);
 
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_.handle());
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_.handle(ctx.viewMask));
             push.color = glm::vec4(1.0f, 0.45f, 0.1f, 1.0f);
             vkCmdPushConstants(ctx.cmd, layout_.handle(), stages, 0, sizeof(push), &push);
             VkBuffer buffer = ctx.buffer(triangle);

@@ -1,7 +1,7 @@
 // Composite: the real world behind, virtual content in front, into the output image.
 //   reads:  the camera image (sampled in fragment: its view yields linear RGBA), triangle_vertices (vertex buffer)
 //   writes: the output (imported colour attachment, sRGB: encoded by the hardware on store)
-//   records: a fullscreen triangle sampling the camera, then the virtual triangle
+//   records: a full-screen draw sampling the camera, then the virtual triangle
 // Later issues replace the flat triangle with lit virtual objects and phantoms.
 #pragma once
 

@@ -1,6 +1,8 @@
 #include "passes/fullscreen_image.h"
 
 #include "engine/graph/execute.h"
+#include "passes/fullscreen_draw.h"
+#include "passes/multiview.h"
 
 namespace phantom::passes {
 
@@ -11,7 +13,7 @@ namespace {
 vk::GraphicsPipelineDesc pipelineDesc(VkFormat targetFormat, uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc;
     desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "composite.frag";
+    desc.fragmentShader = shaderForViews("composite.frag", viewMask);
     desc.colorFormats = {targetFormat};
     desc.viewMask = viewMask;
     return desc;
@@ -31,12 +33,12 @@ ImageRef FullscreenImagePass::add(GraphBuilder& graph, ImageRef source, ImageRef
         pass.read(source, Access::SampledFragment);
         target = pass.write(target, Access::ColorAttachment, LoadOp::DontCare);
         return [this, image = source](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle(ctx.viewMask));
             vk::DescriptorPush()
                 .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ctx.view(image), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                        sampler_.handle())
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+            drawFullscreen(ctx.cmd);
         };
     });
     return target;

@@ -1,6 +1,8 @@
 #include "passes/light_shading.h"
 
 #include "engine/graph/execute.h"
+#include "passes/fullscreen_draw.h"
+#include "passes/multiview.h"
 
 #include <algorithm>
 #include <bit>
@@ -20,10 +22,11 @@ struct Push {  // light_shading.glsl's block
 
 constexpr VkDeviceSize kUpdateLimit = 65536;  // vkCmdUpdateBuffer's most bytes
 
-vk::GraphicsPipelineDesc shadingDesc(VkFormat frameFormat, bool intermediates) {
+vk::GraphicsPipelineDesc shadingDesc(VkFormat frameFormat, bool intermediates, uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc;
     desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = intermediates ? "light_shading_intermediates.frag" : "light_shading.frag";
+    desc.fragmentShader = shaderForViews(intermediates ? "light_shading_intermediates.frag" : "light_shading.frag", viewMask);
+    desc.viewMask = viewMask;
     desc.colorFormats = {frameFormat};
     if (intermediates) {
         desc.colorFormats.push_back(LightShadingPass::kIntermediateFormat);
@@ -42,11 +45,11 @@ std::vector<vk::Binding> shadingBindings() {
 
 }  // namespace
 
-LightShadingPass::LightShadingPass(const vk::Context& context, VkFormat frameFormat)
+LightShadingPass::LightShadingPass(const vk::Context& context, VkFormat frameFormat, uint32_t viewMask)
     : sampler_(context, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, "light_shading.sampler"),
       layout_(context, shadingBindings(), sizeof(Push), VK_SHADER_STAGE_FRAGMENT_BIT, "light_shading.layout"),
-      frameOnly_(context, layout_, shadingDesc(frameFormat, false), "light_shading"),
-      withIntermediates_(context, layout_, shadingDesc(frameFormat, true), "light_shading.intermediates"),
+      frameOnly_(context, layout_, shadingDesc(frameFormat, false, viewMask), "light_shading"),
+      withIntermediates_(context, layout_, shadingDesc(frameFormat, true, viewMask), "light_shading.intermediates"),
       gatherLayout_(context,
                     {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
@@ -122,12 +125,12 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
         }
         const Push push{glm::vec4(in.mode.kind == RealCompositeMode::Kind::Brighten ? 0.0f : 1.0f, in.mode.ambient, 0.0f, 0.0f),
                         glm::vec4(in.objectAmbient, 0.0f), glm::uvec4(count, listOffset, 0, 0)};
-        const VkPipeline pipeline = intermediates ? withIntermediates_.handle() : frameOnly_.handle();
+        const vk::Pipeline* pipeline = intermediates ? &withIntermediates_ : &frameOnly_;
         return [this, push, pipeline, d = in.cameraLinear, p = in.surfaces.position, n = in.surfaces.normal,
                 m = in.surfaces.shadowMask, g = gathered, listId = listBuffer, camera = in.cameraState](PassContext& ctx) {
             const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
             const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->handle(ctx.viewMask));
             vk::DescriptorPush()
                 .image(0, sampled, ctx.view(d), read, sampler_.handle())
                 .image(1, sampled, ctx.view(p), read, sampler_.handle())
@@ -138,7 +141,7 @@ LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadin
                 .buffer(6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
-            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+            drawFullscreen(ctx.cmd);
         };
     });
     return out;

@@ -1,5 +1,5 @@
 // The one shading pass of the mixed-reality lighting (issue 9, point 4; docs/lights.md): a
-// full-screen triangle that, per pixel, lights the surface lit_surfaces left with every light of
+// full-screen draw that, per pixel, lights the surface lit_surfaces left with every light of
 // the view's culled list (shadow-casting ones through their bit of the shadow mask) and writes the
 // composite: brighten or darken/restore for the real pixels, the lit virtual objects over them. An
 // unshadowed light costs a loop iteration, not a pass.
@@ -11,7 +11,7 @@
 //               surface position, normal and the shadow mask (texel for pixel), the light
 //               records and the list; writes the frame (colour attachment, not read), and S and the
 //               object colour when asked (intermediates, for the conformance checks)
-//   records: one full-screen triangle
+//   records: one full-screen draw
 #pragma once
 
 #include "engine/graph/builder.h"
@@ -51,7 +51,8 @@ public:
     static constexpr VkFormat kIntermediateFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
     static constexpr size_t kMaxLights = 256;  // light_shading.glsl: 16 KiB, the uniform range every device allows
 
-    LightShadingPass(const vk::Context& context, VkFormat frameFormat);
+    // `viewMask`: multiview (passes/multiview.h) over per-view attachments; 0 for one view.
+    LightShadingPass(const vk::Context& context, VkFormat frameFormat, uint32_t viewMask = 0);
 
     // `intermediates`: also write S and the object colour into new images of the frame's size.
     // Throws std::invalid_argument when the list may hold more than kMaxLights lights.

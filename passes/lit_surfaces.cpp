@@ -8,8 +8,9 @@ using namespace phantom::graph;
 
 namespace {
 
-vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthStencilFormat, VkFormat shadowMaskFormat) {
+vk::GraphicsPipelineDesc surfaceDesc(VkFormat depthStencilFormat, VkFormat shadowMaskFormat, uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc;
+    desc.viewMask = viewMask;
     desc.vertexShader = "lit_surface.vert";
     desc.fragmentShader = "lit_surface.frag";
     desc.vertexInput = {sizeof(LitVertex), {VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT}};
@@ -30,10 +31,11 @@ void readMeshes(PassBuilder& pass, const std::vector<LitMesh>& meshes) {
 
 }  // namespace
 
-LitSurfacesPass::LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat)
+LitSurfacesPass::LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat,
+                                 uint32_t viewMask)
     : layout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, sizeof(LitSurfacePush), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
               "lit_surfaces.layout"),
-      pipeline_(context, layout_, surfaceDesc(depthStencilFormat, shadowMaskFormat), "lit_surfaces") {}
+      pipeline_(context, layout_, surfaceDesc(depthStencilFormat, shadowMaskFormat, viewMask), "lit_surfaces") {}
 
 LitSurfaceImages LitSurfacesPass::add(GraphBuilder& graph, const LitSurfaceImages& images,
                                       const std::vector<LitMesh>& phantoms, const std::vector<LitMesh>& objects,
@@ -50,7 +52,7 @@ LitSurfaceImages LitSurfacesPass::add(GraphBuilder& graph, const LitSurfaceImage
         out.normal = pass.write(images.normal, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         out.shadowMask = pass.write(images.shadowMask, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         return [this, phantoms, objects, camera = cameraState](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle(ctx.viewMask));
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);

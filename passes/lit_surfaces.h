@@ -30,7 +30,8 @@ public:
     static constexpr VkFormat kPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
     static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
-    LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat);
+    // `viewMask`: multiview (passes/multiview.h) over per-view attachments; 0 for one view.
+    LitSurfacesPass(const vk::Context& context, VkFormat depthStencilFormat, VkFormat shadowMaskFormat, uint32_t viewMask = 0);
 
     LitSurfaceImages add(graph::GraphBuilder& graph, const LitSurfaceImages& images, const std::vector<LitMesh>& phantoms,
                          const std::vector<LitMesh>& objects, graph::BufferRef cameraState);

@@ -2,6 +2,7 @@
 
 #include "passes/light_checks.h"
 #include "passes/light_list.h"
+#include "passes/multiview.h"
 #include "passes/shadow_light_budget.h"
 
 #include <algorithm>
@@ -24,13 +25,14 @@ void checkPerLight(const std::vector<bool>& flags, size_t lights, const char* wh
 }  // namespace
 
 MixedRealityLighting::MixedRealityLighting(const vk::Context& context, VkFormat depthStencilFormat,
-                                           VkFormat frameFormat)
+                                           VkFormat frameFormat, uint32_t views)
     : depthStencilFormat_(depthStencilFormat),
-      surfaces_(context, depthStencilFormat, ShadowMaskBitsPass::kMaskFormat),
+      views_(views),
+      surfaces_(context, depthStencilFormat, ShadowMaskBitsPass::kMaskFormat, viewMaskOf(views)),
       silhouettes_(context),
-      stencil_(context, depthStencilFormat),
-      maskBits_(context, depthStencilFormat),
-      shading_(context, frameFormat) {}
+      stencil_(context, depthStencilFormat, viewMaskOf(views)),
+      maskBits_(context, depthStencilFormat, viewMaskOf(views)),
+      shading_(context, frameFormat, viewMaskOf(views)) {}
 
 MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRealityFrame& frame) {
     const size_t lightCount = frame.lights.size();
@@ -38,6 +40,15 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
     frame.mode.validate();
     const uint32_t width = frame.view.width, height = frame.view.height;
     if (width == 0 || height == 0) throw std::invalid_argument("mixed-reality lighting: the view is empty");
+    if (frame.secondView.has_value() != (views_ > 1)) {
+        throw std::invalid_argument(std::string("mixed-reality lighting: built for ") + std::to_string(views_) +
+                                    " view(s), given a frame " + (frame.secondView ? "with" : "without") + " a second view");
+    }
+    if (frame.secondView && (frame.secondView->width != width || frame.secondView->height != height)) {
+        throw std::invalid_argument("mixed-reality lighting: the second view is not the first one's size");
+    }
+    std::vector<ShadowView> views{frame.view};
+    if (frame.secondView) views.push_back(*frame.secondView);
     checkPerLight(frame.castsShadows, lightCount, "castsShadows");
     checkPerLight(frame.gpuWritten, lightCount, "gpuWritten");
     std::vector<WorldBounds> occluderBounds;
@@ -47,7 +58,8 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
     out.culled.assign(lightCount, false);
     for (size_t i = 0; i < lightCount; ++i) {
         const bool gpu = !frame.gpuWritten.empty() && frame.gpuWritten[i];
-        out.culled[i] = !gpu && lightMissesView(frame.lights[i], frame.view);
+        out.culled[i] = !gpu && std::all_of(views.begin(), views.end(),
+                                            [&](const ShadowView& view) { return lightMissesView(frame.lights[i], view); });
     }
     // The budget goes to the lights that may cast: the others compete with no contribution. The mask
     // has a bit for at most kSlots of them. Culling does not take a light's volumes away, so the
@@ -63,7 +75,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
         if (!frame.castsShadows.empty() && !frame.castsShadows[i]) out.shadowed[i] = false;
     }
 
-    const ImageDesc size{VK_FORMAT_UNDEFINED, width, height, 1, false};
+    const ImageDesc size{VK_FORMAT_UNDEFINED, width, height, 1, views_ > 1};
     const auto image = [&](const char* name, VkFormat format) {
         ImageDesc desc = size;
         desc.format = format;
@@ -82,7 +94,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
         if (out.shadowed[i]) {
             const std::string name = "light" + std::to_string(i);
             const ShadowLight light = shadowLightOf(frame.lights[i]);
-            const StencilMode mode = chooseStencilMode(frame.view, light, occluderBounds, frame.forcedVolumes);
+            const StencilMode mode = chooseStencilModeOverViews(views, light, occluderBounds, frame.forcedVolumes);
             std::vector<ShadowVolume> volumes;
             for (size_t o = 0; o < frame.occluders.size(); ++o) {
                 const LightingOccluder& occluder = frame.occluders[o];
@@ -90,7 +102,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
                                                    *occluder.occluder, light, occluder.worldFromModel,
                                                    mode == StencilMode::ZFail));
             }
-            const PixelRect scissor = out.culled[i] ? PixelRect{} : lightScissor(frame.view, light);
+            const PixelRect scissor = out.culled[i] ? PixelRect{} : lightScissorOverViews(views, light);
             surfaces.depthStencil = stencil_.add(graph, name, surfaces.depthStencil, volumes, frame.cameraState, mode,
                                                  scissor, true);
             surfaces.shadowMask = maskBits_.add(graph, name, surfaces.depthStencil, surfaces.shadowMask, scissor, slot);

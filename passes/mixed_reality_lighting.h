@@ -8,6 +8,10 @@
 //      every listed light with its mask bit, and the composite (brighten or darken/restore) into
 //      the frame; an unshadowed light costs no pass
 // Which lights cast shadows: passes/shadow_light_budget.h (at most ShadowMaskBitsPass::kSlots).
+// In stereo every pass draws both eyes with multiview (each eye its matrices from the camera state)
+// into images with a layer per eye; a light is culled when it misses both eyes, its scissor is the
+// union of the eyes' (multiview has one scissor for all views) and it takes z-fail if either eye
+// needs it.
 #pragma once
 
 #include "engine/graph/builder.h"
@@ -45,6 +49,7 @@ struct MixedRealityFrame {
     // The camera for the CPU's choices (culling, scissors, z-pass or z-fail): the pose known when the
     // graph is built. The passes draw with the camera state's (passes/camera_state.h), written later.
     ShadowView view;
+    std::optional<ShadowView> secondView;  // stereo: the right eye (the lighting was built with two views)
     graph::BufferRef cameraState;
     size_t shadowBudget = std::numeric_limits<size_t>::max();
     std::vector<bool> castsShadows;  // per light; empty: every light may; false ones light unshadowed
@@ -68,14 +73,17 @@ struct MixedRealityOutputs {
 
 class MixedRealityLighting {
 public:
-    MixedRealityLighting(const vk::Context& context, VkFormat depthStencilFormat, VkFormat frameFormat);
+    // `views`: 1, or 2 for stereo (multiview; every frame added then has a secondView).
+    MixedRealityLighting(const vk::Context& context, VkFormat depthStencilFormat, VkFormat frameFormat, uint32_t views = 1);
 
     // Throws std::invalid_argument before adding anything when a light (named "light <i>") or the
-    // composite mode is bad, a view size is zero, or a per-light list has the wrong length.
+    // composite mode is bad, a view size is zero, the second view is missing (stereo) or there
+    // (mono), or a per-light list has the wrong length.
     MixedRealityOutputs add(graph::GraphBuilder& graph, const MixedRealityFrame& frame);
 
 private:
     VkFormat depthStencilFormat_;
+    uint32_t views_;
     LitSurfacesPass surfaces_;
     ShadowSilhouettePass silhouettes_;
     ShadowVolumeStencilPass stencil_;

@@ -27,7 +27,8 @@ struct PhantomMesh {
 
 class PhantomDepthPass {
 public:
-    PhantomDepthPass(const vk::Context& context, VkFormat depthFormat);
+    // `viewMask`: multiview (passes/multiview.h) over per-view attachments; 0 for one view.
+    PhantomDepthPass(const vk::Context& context, VkFormat depthFormat, uint32_t viewMask = 0);
     graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef depth, std::vector<PhantomMesh> phantoms,
                            graph::BufferRef cameraState);
 

@@ -17,8 +17,9 @@ struct Push {
     uint32_t coefficients;
 };
 
-vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat) {
+vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat, uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc;
+    desc.viewMask = viewMask;
     desc.vertexShader = "receiver_shadow.vert";
     desc.fragmentShader = "vertex_color.frag";
     desc.vertexInput = {4 * sizeof(float), {VK_FORMAT_R32G32B32A32_SFLOAT}};
@@ -32,14 +33,15 @@ vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat
 
 }  // namespace
 
-ReceiverShadowPass::ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat)
+ReceiverShadowPass::ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
+                                       uint32_t viewMask)
     : depthFormat_(depthFormat),
       layout_(context,
               {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "receiver_shadow.layout"),
-      pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat), "receiver_shadow") {}
+      pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat, viewMask), "receiver_shadow") {}
 
 void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, BufferRef lighting, BufferRef cameraState,
                                  uint32_t bands) const {
@@ -56,7 +58,7 @@ void ReceiverShadowPass::declare(PassBuilder& pass, const Receiver& receiver, Bu
 
 void ReceiverShadowPass::record(const PassContext& ctx, const Receiver& receiver, BufferRef lighting, BufferRef cameraState,
                                 const glm::mat4& worldFromModel, uint32_t bands) const {
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle(ctx.viewMask));
     vk::DescriptorPush()
         .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(receiver.bake))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))

@@ -31,7 +31,9 @@ struct Receiver {
 
 class ReceiverShadowPass {
 public:
-    ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat = VK_FORMAT_UNDEFINED);
+    // `viewMask`: multiview (passes/multiview.h) over per-view attachments; 0 for one view.
+    ReceiverShadowPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat = VK_FORMAT_UNDEFINED,
+                       uint32_t viewMask = 0);
     graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef target, const Receiver& receiver,
                            graph::BufferRef lighting, const glm::mat4& worldFromModel, graph::BufferRef cameraState,
                            uint32_t bands);

@@ -19,8 +19,10 @@ struct Push {
     uint32_t stride;
 };
 
-vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat, VkPrimitiveTopology topology) {
+vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat, VkPrimitiveTopology topology,
+                                      uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc;
+    desc.viewMask = viewMask;
     desc.vertexShader = "sh_vertex_lighting.vert";
     desc.fragmentShader = "vertex_color.frag";
     desc.vertexInput = {4 * sizeof(float), {VK_FORMAT_R32G32B32A32_SFLOAT}};
@@ -34,14 +36,14 @@ vk::GraphicsPipelineDesc pipelineDesc(VkFormat colorFormat, VkFormat depthFormat
 }  // namespace
 
 ShVertexLightingPass::ShVertexLightingPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
-                                           VkPrimitiveTopology topology)
+                                           VkPrimitiveTopology topology, uint32_t viewMask)
     : depthFormat_(depthFormat),
       layout_(context,
               {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
               sizeof(Push), VK_SHADER_STAGE_VERTEX_BIT, "sh_vertex_lighting.layout"),
-      pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat, topology), "sh_vertex_lighting") {}
+      pipeline_(context, layout_, pipelineDesc(colorFormat, depthFormat, topology, viewMask), "sh_vertex_lighting") {}
 
 void ShVertexLightingPass::checkBands(const ShObject& object, const ShDraw& draw) {
     if (draw.bands < 1 || draw.bands > object.bakedBands) {
@@ -52,7 +54,7 @@ void ShVertexLightingPass::checkBands(const ShObject& object, const ShDraw& draw
 
 void ShVertexLightingPass::record(const PassContext& ctx, const ShObject& object, BufferRef lighting,
                                   BufferRef cameraState, const ShDraw& draw) const {
-    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle(ctx.viewMask));
     vk::DescriptorPush()
         .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(object.transfer))
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(lighting))

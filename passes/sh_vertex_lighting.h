@@ -37,8 +37,9 @@ struct ShDraw {
 
 class ShVertexLightingPass {
 public:
+    // `viewMask`: multiview (passes/multiview.h) over per-view attachments; 0 for one view.
     ShVertexLightingPass(const vk::Context& context, VkFormat colorFormat, VkFormat depthFormat,
-                         VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+                         VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST, uint32_t viewMask = 0);
     graph::ImageRef add(graph::GraphBuilder& graph, graph::ImageRef target, const ShObject& object,
                            graph::BufferRef lighting, const ShDraw& draw, graph::BufferRef cameraState,
                            graph::LoadOp load = graph::LoadOp::Load, const std::string& name = "sh_vertex_lighting");

@@ -1,6 +1,7 @@
 #include "passes/shadow_mask.h"
 
 #include "engine/graph/execute.h"
+#include "passes/fullscreen_draw.h"
 
 namespace phantom::passes {
 
@@ -28,8 +29,8 @@ ImageRef ShadowMaskPass::add(GraphBuilder& graph, const std::string& name, Image
         pass.read(depthStencil, Access::DepthRead);
         mask = pass.write(mask, Access::ColorAttachment, LoadOp::Clear, ClearValue{});
         return [this](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle(ctx.viewMask));
+            drawFullscreen(ctx.cmd);
         };
     });
     return mask;

@@ -3,7 +3,7 @@
 // the lighting and the conformance cases read; pixels with no surface are "lit" by the same rule.
 //   reads:  the stencil of the depth-stencil image (read only)
 //   writes: the mask (colour attachment, cleared to 0 first)
-//   records: one full-screen triangle, stencil test "equal 0"
+//   records: one full-screen draw, stencil test "equal 0"
 #pragma once
 
 #include "engine/graph/builder.h"
@@ -13,7 +13,7 @@
 
 namespace phantom::passes {
 
-// A full-screen triangle that writes `fragmentShader` into `maskFormat` where the stencil count is
+// A full-screen draw that writes `fragmentShader` into `maskFormat` where the stencil count is
 // 0: the step-4 test this pass and ShadowMaskBitsPass share.
 vk::GraphicsPipelineDesc stencilCountZeroDesc(const std::string& fragmentShader, VkFormat depthStencilFormat,
                                               VkFormat maskFormat);

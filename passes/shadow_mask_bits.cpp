@@ -1,6 +1,7 @@
 #include "passes/shadow_mask_bits.h"
 
 #include "engine/graph/execute.h"
+#include "passes/fullscreen_draw.h"
 #include "passes/shadow_mask.h"
 
 #include <glm/vec4.hpp>
@@ -13,18 +14,19 @@ using namespace phantom::graph;
 
 namespace {
 
-vk::GraphicsPipelineDesc resolveDesc(VkFormat depthStencilFormat) {
+vk::GraphicsPipelineDesc resolveDesc(VkFormat depthStencilFormat, uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc =
         stencilCountZeroDesc("shadow_mask_bit.frag", depthStencilFormat, ShadowMaskBitsPass::kMaskFormat);
     desc.blend = vk::GraphicsPipelineDesc::Blend::Additive;
+    desc.viewMask = viewMask;
     return desc;
 }
 
 }  // namespace
 
-ShadowMaskBitsPass::ShadowMaskBitsPass(const vk::Context& context, VkFormat depthStencilFormat)
+ShadowMaskBitsPass::ShadowMaskBitsPass(const vk::Context& context, VkFormat depthStencilFormat, uint32_t viewMask)
     : layout_(context, {}, sizeof(glm::vec4), VK_SHADER_STAGE_FRAGMENT_BIT, "shadow_mask_bits.layout"),
-      resolve_(context, layout_, resolveDesc(depthStencilFormat), "shadow_mask_bits") {}
+      resolve_(context, layout_, resolveDesc(depthStencilFormat, viewMask), "shadow_mask_bits") {}
 
 ImageRef ShadowMaskBitsPass::add(GraphBuilder& graph, const std::string& name, ImageRef depthStencil,
                                     ImageRef mask, const PixelRect& scissor, uint32_t slot) {
@@ -41,9 +43,9 @@ ImageRef ShadowMaskBitsPass::add(GraphBuilder& graph, const std::string& name, I
             if (scissor.empty()) return;
             const VkRect2D rect{{scissor.x, scissor.y}, {scissor.width, scissor.height}};
             vkCmdSetScissor(ctx.cmd, 0, 1, &rect);
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_.handle());
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_.handle(ctx.viewMask));
             vkCmdPushConstants(ctx.cmd, layout_.handle(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(bit), &bit);
-            vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+            drawFullscreen(ctx.cmd);
         };
     });
     return mask;

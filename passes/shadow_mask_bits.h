@@ -1,5 +1,5 @@
 // One shadow-casting light's stencil count (after ShadowVolumeStencilPass drew its volumes) resolved
-// into that light's own bit of the frame's shadow mask (issue 9, point 4): a full-screen triangle
+// into that light's own bit of the frame's shadow mask (issue 9, point 4): a full-screen draw
 // inside the light's scissor, stencil test "count == 0", adds the light's bit where the pixel is
 // lit. A pass of its own: drawing the volumes with the mask bound as a colour attachment (writes
 // masked off) made lavapipe's volume fill half again as slow.
@@ -12,7 +12,7 @@
 // is right: the light's range window is exactly 0 there.
 //   reads:  the stencil (depth-stencil read only)
 //   writes: the mask (loaded; blended)
-//   records: one full-screen triangle
+//   records: one full-screen draw
 #pragma once
 
 #include "engine/graph/builder.h"
@@ -29,7 +29,8 @@ public:
     static constexpr uint32_t kBitsPerChannel = 11;
     static constexpr uint32_t kSlots = 4 * kBitsPerChannel;
 
-    ShadowMaskBitsPass(const vk::Context& context, VkFormat depthStencilFormat);
+    // `viewMask`: multiview (passes/multiview.h) over per-view attachments; 0 for one view.
+    ShadowMaskBitsPass(const vk::Context& context, VkFormat depthStencilFormat, uint32_t viewMask = 0);
 
     // Throws std::invalid_argument when `slot` is not below kSlots.
     graph::ImageRef add(graph::GraphBuilder& graph, const std::string& name, graph::ImageRef depthStencil,

@@ -134,4 +134,32 @@ inline PixelRect lightScissor(const ShadowView& view, const ShadowLight& light) 
     return {int32_t(x0), int32_t(y0), uint32_t(x1 - x0), uint32_t(y1 - y0)};
 }
 
+// Several views drawn by one multiview pass (stereo) share its stencil pipeline and its scissor: the
+// light takes z-fail when any view needs it, and the union of the views' scissors.
+inline StencilMode chooseStencilModeOverViews(std::span<const ShadowView> views, const ShadowLight& light,
+                                              std::span<const WorldBounds> occluders,
+                                              std::optional<StencilMode> forced = std::nullopt) {
+    StencilMode mode = StencilMode::ZPass;
+    for (const ShadowView& view : views) {
+        if (chooseStencilMode(view, light, occluders, forced) == StencilMode::ZFail) mode = StencilMode::ZFail;
+    }
+    return mode;
+}
+
+// The smallest rectangle holding both (an empty one holds nothing).
+inline PixelRect unionOf(const PixelRect& a, const PixelRect& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    const int32_t x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+    const int64_t x1 = std::max(int64_t{a.x} + a.width, int64_t{b.x} + b.width);
+    const int64_t y1 = std::max(int64_t{a.y} + a.height, int64_t{b.y} + b.height);
+    return {x0, y0, uint32_t(x1 - x0), uint32_t(y1 - y0)};
+}
+
+inline PixelRect lightScissorOverViews(std::span<const ShadowView> views, const ShadowLight& light) {
+    PixelRect rect;
+    for (const ShadowView& view : views) rect = unionOf(rect, lightScissor(view, light));
+    return rect;
+}
+
 }  // namespace phantom::passes

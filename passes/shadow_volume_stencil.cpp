@@ -16,8 +16,9 @@ bool supportsDepthClamp(const vk::Context& context) {
     return features.depthClamp == VK_TRUE;
 }
 
-vk::GraphicsPipelineDesc volumeDesc(VkFormat format, StencilMode mode, bool depthClamp) {
+vk::GraphicsPipelineDesc volumeDesc(VkFormat format, StencilMode mode, bool depthClamp, uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc;
+    desc.viewMask = viewMask;
     desc.vertexShader = "shadow_volume.vert";
     desc.vertexInput = {sizeof(glm::vec4), {VK_FORMAT_R32G32B32A32_SFLOAT}};
     desc.depthTest = true;
@@ -41,11 +42,11 @@ vk::GraphicsPipelineDesc volumeDesc(VkFormat format, StencilMode mode, bool dept
 
 }  // namespace
 
-ShadowVolumeStencilPass::ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat)
+ShadowVolumeStencilPass::ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat, uint32_t viewMask)
     : depthClamp_(supportsDepthClamp(context)),
       layout_(context, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, 0, 0, "shadow_volume_stencil.layout"),
-      zPass_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZPass, false), "shadow_volume_zpass"),
-      zFail_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZFail, depthClamp_), "shadow_volume_zfail") {}
+      zPass_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZPass, false, viewMask), "shadow_volume_zpass"),
+      zFail_(context, layout_, volumeDesc(depthStencilFormat, StencilMode::ZFail, depthClamp_, viewMask), "shadow_volume_zfail") {}
 
 ImageRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& name, ImageRef depthStencil,
                                          std::span<const ShadowVolume> volumes, BufferRef cameraState,
@@ -61,12 +62,12 @@ ImageRef ShadowVolumeStencilPass::add(GraphBuilder& graph, const std::string& na
         depthStencil = pass.write(depthStencil, Access::DepthReadStencilWrite,
                                   clearStencil ? LoadOp::Clear : LoadOp::Load, clear);
         std::vector<ShadowVolume> drawn(volumes.begin(), volumes.end());
-        const VkPipeline pipeline = mode == StencilMode::ZPass ? zPass_.handle() : zFail_.handle();
+        const vk::Pipeline* pipeline = mode == StencilMode::ZPass ? &zPass_ : &zFail_;
         return [this, drawn, pipeline, camera = cameraState, scissor](PassContext& ctx) {
             if (scissor.empty()) return;
             const VkRect2D rect{{scissor.x, scissor.y}, {scissor.width, scissor.height}};
             vkCmdSetScissor(ctx.cmd, 0, 1, &rect);
-            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->handle(ctx.viewMask));
             vk::DescriptorPush()
                 .buffer(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, ctx.buffer(camera))
                 .push(*ctx.context, ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);

@@ -26,7 +26,8 @@ namespace phantom::passes {
 
 class ShadowVolumeStencilPass {
 public:
-    ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat);
+    // `viewMask`: multiview (passes/multiview.h) over per-view attachments; 0 for one view.
+    ShadowVolumeStencilPass(const vk::Context& context, VkFormat depthStencilFormat, uint32_t viewMask = 0);
 
     // `cameraState` (passes/camera_state.h): the view's clip-from-world (infinite far plane), the
     // same the scene depth was drawn with; nothing drawn while virtual content is hidden. An empty

@@ -1,8 +1,11 @@
 #version 460
-// One triangle that covers the viewport; uv runs 0..1 across it.
+// Two triangles that cover the viewport exactly (passes/fullscreen_draw.h); uv runs 0..1 across it.
 layout(location = 0) out vec2 uv;
 
+const vec2 kCorners[6] = vec2[](vec2(0.0, 0.0), vec2(1.0, 0.0), vec2(0.0, 1.0),
+                                vec2(0.0, 1.0), vec2(1.0, 0.0), vec2(1.0, 1.0));
+
 void main() {
-    uv = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);
+    uv = kCorners[gl_VertexIndex];
     gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
 }

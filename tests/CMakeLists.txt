@@ -168,6 +168,18 @@ target_compile_definitions(phantom_hmd_scene_tests PRIVATE PHANTOM_HMD_PATH="$<T
 add_dependencies(phantom_hmd_scene_tests phantom-hmd phantom-bake)
 gtest_discover_tests(phantom_hmd_scene_tests DISCOVERY_TIMEOUT 60)
 
+# phantom-hmd --scene --stereo end to end on lavapipe: one graph of two views, the left eye against a
+# mono run, each eye against its own camera and against the Embree reference from that eye.
+add_executable(phantom_hmd_stereo_scene_tests apps/hmd_stereo_scene_test.cpp)
+target_include_directories(phantom_hmd_stereo_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_hmd_stereo_scene_tests PRIVATE phantom_track phantom_reference phantom_scene glm::glm
+  GTest::gtest_main nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc opencv_calib3d)
+target_compile_definitions(phantom_hmd_stereo_scene_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_hmd_stereo_scene_tests phantom-hmd phantom-bake)
+gtest_discover_tests(phantom_hmd_stereo_scene_tests DISCOVERY_TIMEOUT 60)
+
 # The scene runtime's CPU side: traced phantoms on a real photo, lighting in each object's frame.
 add_executable(phantom_scene_assets_tests apps/scene_assets_test.cpp)
 target_link_libraries(phantom_scene_assets_tests PRIVATE phantom_scene_runtime GTest::gtest_main)

@@ -121,15 +121,11 @@ int main(int argc, char** argv) {
         apps::checkOutputFile("--stats", options.stats);
         apps::checkOutputFile("--dump-graph", options.dumpGraph);
         if (!options.scene.empty()) {
-            if (options.stereo) {
-                // The stereo input is opened and checked against its calibration before the refusal.
-                if (!options.input.empty()) apps::openStereoInput(apps::resolveStereoInput(options.stereoInput, options.input));
-                throw CLI::ValidationError("--stereo", "scenes render one view for now");
-            }
             apps::SceneRunOptions run{options.device, options.scene, options.input, options.frames, options.framesInFlight,
                                       options.paceFps, options.out, options.stats, options.dumpGraph, {}, std::nullopt};
             apps::SceneOverrides& o = run.overrides;
             o.calib = options.calib;
+            if (options.stereo) run.stereo = options.stereoInput;
             if (app.count("--quality")) o.quality = options.quality;
             if (app.count("--size")) o.size = options.size;
             if (app.count("--family")) o.family = d.family;

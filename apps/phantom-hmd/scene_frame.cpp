@@ -2,6 +2,7 @@
 
 #include "engine/track/camera_projection.h"
 #include "engine/track/undistort_map.h"
+#include "passes/multiview.h"
 #include "passes/readback.h"
 
 #include <algorithm>
@@ -27,12 +28,30 @@ vk::Buffer hostBuffer(const vk::Context& context, const std::vector<T>& data, Vk
     return buffer;
 }
 
-std::unique_ptr<passes::CameraUndistortPass> undistortFor(const vk::Context& context, const SceneAssets& assets) {
+// In stereo each eye by its own calibration's table, the left's first.
+std::unique_ptr<passes::CameraUndistortPass> undistortFor(const vk::Context& context, const SceneAssets& assets,
+                                                          const std::optional<track::StereoCalibration>& stereo) {
     if (!assets.undistort) return nullptr;
     const track::UndistortMap map = track::computeUndistortMap(assets.calibration);
+    std::vector<float> tables = map.sourcePositions;
+    if (stereo) {
+        const track::UndistortMap right = track::computeUndistortMap(stereo->right);
+        tables.insert(tables.end(), right.sourcePositions.begin(), right.sourcePositions.end());
+    }
     const VkFormat targets[] = {kLinearFormat, kOutputFormat};
     return std::make_unique<passes::CameraUndistortPass>(context, static_cast<uint32_t>(map.width),
-                                                         static_cast<uint32_t>(map.height), map.sourcePositions, targets);
+                                                         static_cast<uint32_t>(map.height), tables, targets,
+                                                         stereo ? 2u : 1u);
+}
+
+glm::dmat4 projectionOf(const track::Calibration& calibration, double nearPlane) {
+    return track::projectionFromIntrinsics(calibration.cameraMatrix, calibration.width, calibration.height, nearPlane);
+}
+
+passes::ShadowView shadowViewOf(const track::Calibration& calibration, double nearPlane, const glm::dmat4& viewFromWorld) {
+    const cv::Matx33d& k = calibration.cameraMatrix;
+    return {k(0, 0), k(1, 1), k(0, 2), k(1, 2), static_cast<uint32_t>(calibration.width),
+            static_cast<uint32_t>(calibration.height), nearPlane, viewFromWorld};
 }
 
 passes::WorldBounds worldBounds(const scene::Mesh& mesh, const glm::dmat4& worldFromModel) {
@@ -53,24 +72,27 @@ uint32_t lightRecords(const SceneAssets& assets) {
 
 }  // namespace
 
-SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t framesInFlight)
+SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t framesInFlight,
+                       const std::optional<track::StereoCalibration>& stereo)
     : context_(context),
       width_(static_cast<uint32_t>(assets.calibration.width)),
       height_(static_cast<uint32_t>(assets.calibration.height)),
+      views_(stereo ? 2 : 1),
+      stereo_(stereo),
       bands_(assets.bands),
-      projection_(track::projectionFromIntrinsics(assets.calibration.cameraMatrix, assets.calibration.width,
-                                                  assets.calibration.height, assets.nearPlane)),
+      projection_(projectionOf(assets.calibration, assets.nearPlane)),
       cameraStates_(context, framesInFlight),
-      camera_(context, width_, height_, framesInFlight, passes::PixelLayout::BGR8),
-      undistort_(undistortFor(context, assets)),
-      background_(context, kLinearFormat, 0, "camera_background"),
-      cameraToOutput_(context, kOutputFormat, 0, "camera_background"),
-      encode_(context, kOutputFormat, 0, "output_encode"),
-      phantomDepth_(context, kDepthFormat),
-      receiverShadow_(context, kLinearFormat, kDepthFormat),
-      shLighting_(context, kLinearFormat, kDepthFormat),
+      camera_(context, width_, height_, framesInFlight, passes::PixelLayout::BGR8, views_),
+      undistort_(undistortFor(context, assets, stereo)),
+      background_(context, kLinearFormat, passes::viewMaskOf(views_), "camera_background"),
+      cameraToOutput_(context, kOutputFormat, passes::viewMaskOf(views_), "camera_background"),
+      encode_(context, kOutputFormat, passes::viewMaskOf(views_), "output_encode"),
+      phantomDepth_(context, kDepthFormat, passes::viewMaskOf(views_)),
+      receiverShadow_(context, kLinearFormat, kDepthFormat, passes::viewMaskOf(views_)),
+      shLighting_(context, kLinearFormat, kDepthFormat, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST, passes::viewMaskOf(views_)),
       assets_(assets),
-      outputs_(context, width_, height_, 1, framesInFlight) {
+      outputs_(context, width_, height_, views_, framesInFlight) {
+    if (stereo) rightProjection_ = projectionOf(stereo->right, assets.nearPlane);
     for (const ScenePhantom& phantom : assets.phantoms) {
         phantoms_.push_back(upload(phantom.mesh, phantom.worldFromModel, "phantom." + phantom.name, phantom.caster));
     }
@@ -100,7 +122,7 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
         receivers_.push_back(std::move(gpu));
     }
     if (assets.lit()) {
-        lighting_ = std::make_unique<passes::MixedRealityLighting>(context, kDepthStencilFormat, kOutputFormat);
+        lighting_ = std::make_unique<passes::MixedRealityLighting>(context, kDepthStencilFormat, kOutputFormat, views_);
         fireParticles_ = std::make_unique<passes::FireParticlesPass>(context);
         fireGroups_ = std::make_unique<passes::FireGroupsPass>(context);
         firePlacement_ = std::make_unique<passes::FireLightPlacementPass>(context);
@@ -157,7 +179,7 @@ BufferRef SceneFrame::importStatic(GraphBuilder& graph, const std::string& name,
 }
 
 GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
-    GraphBuilder graph;
+    GraphBuilder graph(views_);
     staticImports_.clear();
     if (state.viewFromWorld) choiceView_ = *state.viewFromWorld;
     const ImageRef outputRef = outputs_.importOutput(graph);
@@ -173,7 +195,7 @@ GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
         // or it needs undistorting first.
         ImageRef real = camera;
         if (environmentDrawsOnCamera() || undistort_) {
-            real = addRealWorld(graph, camera, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, false}),
+            real = addRealWorld(graph, camera, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, views_ > 1}),
                                 false);
         }
         if (environmentDrawsOnCamera()) real = addEnvironment(graph, real);
@@ -206,7 +228,7 @@ ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame) {
                                 mesh.vertexCount, mesh.indexCount, mesh.worldFromModel});
         }
         passes::ColorDepth target{
-            frame, phantomDepth_.add(graph, graph.createImage("scene_depth", {kDepthFormat, width_, height_, 1, false}),
+            frame, phantomDepth_.add(graph, graph.createImage("scene_depth", {kDepthFormat, width_, height_, 1, views_ > 1}),
                                      phantoms, cameraStateRef_)};
         for (size_t i = 0; i < receivers_.size(); ++i) {
             const GpuReceiver& r = receivers_[i];
@@ -298,8 +320,8 @@ ImageRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameState
                                     o.mesh.occluder.get(), o.mesh.worldFromModel, o.mesh.bounds});
         }
     }
-    const cv::Matx33d& k = assets_.calibration.cameraMatrix;
-    mr.view = {k(0, 0), k(1, 1), k(0, 2), k(1, 2), width_, height_, assets_.nearPlane, choiceView_};
+    mr.view = shadowViewOf(assets_.calibration, assets_.nearPlane, choiceView_);
+    if (stereo_) mr.secondView = shadowViewOf(stereo_->right, assets_.nearPlane, track::rightViewFromLeftView(*stereo_, choiceView_));
     mr.cameraState = cameraStateRef_;
     if (assets_.shadowBudget) mr.shadowBudget = *assets_.shadowBudget;
     mr.forcedVolumes = assets_.forcedVolumes;
@@ -311,8 +333,9 @@ ImageRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameState
     return lighting_->add(graph, mr).frame;
 }
 
-void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, const SceneFrameState& state) {
-    camera_.write(slot, bgr.data, bgr.step);
+void SceneFrame::prepare(Executor& executor, uint32_t slot, const track::CapturedFrame& camera, const SceneFrameState& state) {
+    camera_.write(slot, camera.image.data, camera.image.step);
+    if (stereo_) camera_.write(slot, camera.right.data, camera.right.step, 1);
     camera_.bind(executor, slot);
     cameraStates_.bind(executor, slot);
     if (lighting_) {
@@ -325,9 +348,10 @@ void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, 
 
 void SceneFrame::latch(uint32_t slot, const LatchedPose& pose) {
     passes::CameraState state;
-    state.viewCount = 1;
+    state.viewCount = views_;
     state.views[0] = {pose.viewFromWorld.value_or(choiceView_), projection_};
-    state.views[1] = state.views[0];
+    state.views[1] = stereo_ ? passes::ViewCamera{track::rightViewFromLeftView(*stereo_, state.views[0].viewFromWorld), rightProjection_}
+                             : state.views[0];
     state.seconds = pose.seconds;
     state.visibility = pose.viewFromWorld ? pose.visibility : passes::CameraVisibility::Lost;
     state.poseSequence = static_cast<uint32_t>(pose.poseSequence);

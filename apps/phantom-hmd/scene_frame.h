@@ -7,11 +7,17 @@
 // Every scene pass reads the camera from the frame slot's camera state (passes/camera_state.h),
 // written by latch() after the frame is recorded and just before it is submitted, from the newest
 // pose: the graph is the same whether tracking holds, is held or is lost.
+// Stereo (a stereo calibration given): one graph of two views. Both eyes' camera images are layers
+// 0 and 1 of one camera image, each undistorted by its own table, and every scene pass draws both
+// eyes with multiview; view 0 is the tracked left camera, view 1 the right one through the
+// calibrated extrinsics, each with the projection of its own intrinsics.
 #pragma once
 
 #include "apps/phantom-hmd/output_slots.h"
 #include "apps/phantom-hmd/scene_assets.h"
 #include "engine/graph/execute.h"
+#include "engine/track/capture.h"
+#include "engine/track/stereo_calibration.h"
 #include "engine/vk/resources.h"
 #include "passes/camera_upload.h"
 #include "passes/camera_state.h"
@@ -53,22 +59,26 @@ struct LatchedPose {
 
 class SceneFrame {
 public:
-    SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t framesInFlight);
+    // `stereo`: the eyes of a stereo input (its left camera is the assets' calibration); none: mono.
+    SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t framesInFlight,
+               const std::optional<track::StereoCalibration>& stereo = std::nullopt);
 
     // The frame's graph for `state`: rebuilt every frame (Executor::updateGraph recompiles only
     // when its structure changed: a light switching z-pass and z-fail; never tracking lost or found).
     graph::GraphDecl buildGraph(const SceneFrameState& state);
-    // Writes the camera frame (8-bit BGR) into this slot's staging buffer and the state's lights into
-    // its light buffer, and binds the slot's imports of the graph built last.
-    void prepare(graph::Executor& executor, uint32_t slot, const cv::Mat& bgr, const SceneFrameState& state);
+    // Writes the camera frame (8-bit BGR; in stereo both eyes) into this slot's staging buffer and the
+    // state's lights into its light buffer, and binds the slot's imports of the graph built last.
+    void prepare(graph::Executor& executor, uint32_t slot, const track::CapturedFrame& camera, const SceneFrameState& state);
     // Writes the slot's camera state: call from Executor::submitFrame's beforeSubmit.
     void latch(uint32_t slot, const LatchedPose& pose);
     // The slot's camera state as the GPU read it (valid once the slot's frame completed).
     passes::GpuCameraState cameraState(uint32_t slot) const { return cameraStates_.read(slot); }
     uint64_t cameraStateAllocations() const { return cameraStates_.allocations(); }
-    const uint8_t* readback(uint32_t slot) const;  // sRGB RGBA8, valid once the slot's frame completed
+    // sRGB RGBA8, view after view; valid once the slot's frame completed.
+    const uint8_t* readback(uint32_t slot) const;
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
+    uint32_t views() const { return views_; }
 
 private:
     struct GpuMesh {
@@ -118,8 +128,11 @@ private:
     vk::Context& context_;
     uint32_t width_;
     uint32_t height_;
+    uint32_t views_;
+    std::optional<track::StereoCalibration> stereo_;
     int bands_;
     glm::dmat4 projection_;
+    glm::dmat4 rightProjection_{1.0};  // stereo: the right eye's
     glm::dmat4 choiceView_{1.0};  // the pose the CPU's choices use: the newest known at build time
     passes::CameraStateSlots cameraStates_;
     graph::BufferRef cameraStateRef_;

@@ -265,20 +265,32 @@ int runScene(const SceneRunOptions& options) {
     scene::SceneDesc scene = scene::readScene(options.scene);
     std::string input = options.input.empty() ? scene.input : options.input;
     applyOverrides(scene, options.overrides, input);
-    std::unique_ptr<track::CaptureSource> source = track::openCapture(input);
+    std::optional<StereoInputPlan> stereo;
+    if (options.stereo) {
+        stereo = resolveStereoInput(*options.stereo, input);
+        scene.camera.source = scene::CameraDesc::Source::File;
+        scene.camera.calibration = stereo->calibration.left;
+    }
+    std::unique_ptr<track::CaptureSource> source = stereo ? openStereoInput(*stereo) : track::openCapture(input);
+    const uint32_t views = stereo ? 2 : 1;
     const cv::Size frameSize = source->frameSize();
     // Before tracking and before any allocation: apriltag crashes on frames smaller than its tiles.
     checkFramePixels("input '" + input + "'", frameSize.width, frameSize.height, 1);
     track::checkDetectableSize(scene.tracking.detector, "input '" + input + "'", frameSize.width, frameSize.height);
     const SceneAssets assets = loadSceneAssets(scene, frameSize);
     report(scene, assets, input);
+    if (stereo) {
+        std::printf("  stereo: two views, the right camera %.1f mm from the left (stereo calibration %s)\n",
+                    1e3 * stereo->calibration.baseline(), stereo->calibrationName.c_str());
+    }
 
     vk::Context context(contextOptions(options.device, "phantom-hmd"));
     reportDevice(context);
-    checkFrameFitsDevice(context, "input '" + input + "'", frameSize.width, frameSize.height, 1, options.framesInFlight);
+    checkFrameFitsDevice(context, "input '" + input + "'", frameSize.width, frameSize.height, views, options.framesInFlight);
     checkSceneFitsDevice(context, assets, options.framesInFlight);
 
-    SceneFrame frame(context, assets, options.framesInFlight);
+    SceneFrame frame(context, assets, options.framesInFlight,
+                     stereo ? std::optional<track::StereoCalibration>(stereo->calibration) : std::nullopt);
     graph::Executor executor(context, options.framesInFlight);
     LightPlacer lights(assets);
     // The first graph already has every pass a tracked frame has: tracking found later changes no
@@ -348,7 +360,7 @@ int runScene(const SceneRunOptions& options) {
             collect();
             latches.complete(slot, frame);
             captured[executor.frameIndex()] = camera->captureTime;
-            frame.prepare(executor, slot, camera->image, state);
+            frame.prepare(executor, slot, *camera, state);
             // The late latch: the newest tracking result once the frame is recorded, never an older one
             // than the graph was built with.
             executor.submitFrame([&] {
@@ -396,7 +408,7 @@ int runScene(const SceneRunOptions& options) {
     if (const int failed = validationVerdict(context, "phantom-hmd")) return failed;
     auto writeStats = [&] {
         if (options.stats.empty()) return false;
-        nlohmann::json json = stats.toJson(context.deviceName(), frame.width(), frame.height(), 1, executor);
+        nlohmann::json json = stats.toJson(context.deviceName(), frame.width(), frame.height(), frame.views(), executor);
         json["tracking"] = trackingStats.toJson(counts, runSeconds);
         json["tracking"]["wait"] = wait == TrackingWait::EachFrame ? "each_frame" : "latest";
         json["tracking"]["dropped"] = capture.dropped();
@@ -409,11 +421,16 @@ int runScene(const SceneRunOptions& options) {
         io::writeFileAtomically(options.stats, json.dump(2) + "\n");
         return true;
     };
+    // In stereo one image per eye, as the built-in demo names them.
     const auto writeFrame = [&] {
         std::filesystem::create_directories(options.out);
-        const std::filesystem::path png = std::filesystem::path(options.out) / "frame.png";
-        writePng(png, frame.width(), frame.height(), frame.readback(lastSlot));
-        std::printf("wrote %s\n", png.c_str());
+        const size_t viewBytes = size_t{frame.width()} * frame.height() * 4;
+        for (uint32_t view = 0; view < frame.views(); ++view) {
+            const std::string name = frame.views() == 1 ? "frame.png" : "frame_view" + std::to_string(view) + ".png";
+            const std::filesystem::path png = std::filesystem::path(options.out) / name;
+            writePng(png, frame.width(), frame.height(), frame.readback(lastSlot) + view * viewBytes);
+            std::printf("wrote %s\n", png.c_str());
+        }
     };
     if (fault) {
         const bool frameWritten = rendered > 0 && !fault->deviceLost();

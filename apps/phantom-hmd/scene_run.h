@@ -6,6 +6,7 @@
 
 #include "apps/common/cli.h"
 #include "apps/phantom-hmd/input_loss.h"
+#include "apps/phantom-hmd/stereo_input.h"
 
 #include <cstdint>
 #include <optional>
@@ -47,6 +48,9 @@ struct SceneRunOptions {
     std::optional<TrackingWait> trackingWait;
     int trackingNice = 10;  // the tracking thread's nice value above the renderer's with Latest (TrackingThreadOptions)
     InputLossOptions inputLoss;  // what a camera that goes away mid-run does (input_loss.h)
+    // --stereo: both eyes through one graph of two views (scene_frame.h); the tracked camera is the
+    // stereo calibration's left one, in place of the scene's camera.
+    std::optional<StereoInputOptions> stereo;
 };
 
 int runScene(const SceneRunOptions& options);

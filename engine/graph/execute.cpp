@@ -444,31 +444,40 @@ void Executor::recordPass(Slot& slot, VkCommandBuffer cmd, uint32_t passIndex) {
         }
     }
     const bool rendering = !colors.empty() || hasDepth || hasStencil;
-    if (rendering) {
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = {{0, 0}, ctx.renderArea};
-        info.layerCount = 1;  // ignored with a view mask: multiview draws every view
-        info.viewMask = perView && compiled_.viewCount > 1 ? (1u << compiled_.viewCount) - 1 : 0;
-        info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
-        info.pColorAttachments = colors.data();
-        info.pDepthAttachment = hasDepth ? &depth : nullptr;
-        info.pStencilAttachment = hasStencil ? &stencil : nullptr;
-        vkCmdBeginRendering(cmd, &info);
-        VkViewport viewport{0, 0, static_cast<float>(ctx.renderArea.width),
-                            static_cast<float>(ctx.renderArea.height), 0, 1};
-        VkRect2D scissor{{0, 0}, ctx.renderArea};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const uint32_t viewMask = rendering && perView && compiled_.viewCount > 1 ? (1u << compiled_.viewCount) - 1 : 0;
+    std::vector<uint32_t> renderingMasks{viewMask};
+    if (viewMask != 0 && context_.multiviewOneViewAtATime()) {
+        renderingMasks.clear();
+        for (uint32_t view = 0; view < compiled_.viewCount; ++view) renderingMasks.push_back(1u << view);
     }
-    try {
-        if (const std::optional<VkResult> injected = vk::injectedFault(vk::FaultSite::Record, frameIndex_, compiled.name)) {
-            vk::check(*injected, "recording");
+    for (const uint32_t renderingMask : renderingMasks) {
+        ctx.viewMask = renderingMask;
+        if (rendering) {
+            VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            info.renderArea = {{0, 0}, ctx.renderArea};
+            info.layerCount = 1;  // ignored with a view mask: multiview draws every view
+            info.viewMask = renderingMask;
+            info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+            info.pColorAttachments = colors.data();
+            info.pDepthAttachment = hasDepth ? &depth : nullptr;
+            info.pStencilAttachment = hasStencil ? &stencil : nullptr;
+            vkCmdBeginRendering(cmd, &info);
+            VkViewport viewport{0, 0, static_cast<float>(ctx.renderArea.width),
+                                static_cast<float>(ctx.renderArea.height), 0, 1};
+            VkRect2D scissor{{0, 0}, ctx.renderArea};
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
         }
-        if (decl.record) decl.record(ctx);
-    } catch (const vk::Error& error) {
-        vk::rethrowWhere(error, "recording pass '" + compiled.name + "' of frame " + std::to_string(frameIndex_));
+        try {
+            if (const std::optional<VkResult> injected = vk::injectedFault(vk::FaultSite::Record, frameIndex_, compiled.name)) {
+                vk::check(*injected, "recording");
+            }
+            if (decl.record) decl.record(ctx);
+        } catch (const vk::Error& error) {
+            vk::rethrowWhere(error, "recording pass '" + compiled.name + "' of frame " + std::to_string(frameIndex_));
+        }
+        if (rendering) vkCmdEndRendering(cmd);
     }
-    if (rendering) vkCmdEndRendering(cmd);
 
     emit(compiled.after);
     if (timed) {

@@ -45,6 +45,10 @@ public:
     uint32_t slot = 0;
     uint32_t viewCount = 1;
     VkExtent2D renderArea{};  // graphics passes: the attachments' extent
+    // Graphics passes: the view mask the rendering pass began with, for vk::Pipeline::handle. A
+    // multiview pass on a driver that renders one view at a time is recorded once per view, each
+    // with that view's bit.
+    uint32_t viewMask = 0;
 
     VkImage image(ImageRef resource) const;
     VkImageView view(ImageRef resource) const;

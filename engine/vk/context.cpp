@@ -274,6 +274,10 @@ void Context::createDevice(bool allowPushDescriptors) {
         return std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
     });
     descriptorBinding_ = hasPushDescriptors_ && allowPushDescriptors ? DescriptorBinding::Push : DescriptorBinding::Sets;
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 driverProperties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver, {}};
+    vkGetPhysicalDeviceProperties2(physical_, &driverProperties);
+    multiviewOneViewAtATime_ = driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE;
     if (!missing.empty()) {
         throw Error(std::string("device '") + properties_.deviceName + "' lacks what phantom needs: " + missing,
                     VK_ERROR_FEATURE_NOT_PRESENT);

@@ -67,6 +67,11 @@ public:
     bool validating() const { return validate_; }
     DescriptorBinding descriptorBinding() const { return descriptorBinding_; }
     bool hasPushDescriptorExtension() const { return hasPushDescriptors_; }
+    // Lavapipe (Mesa 22.3, Debian 12's) mixes the views of one multiview draw: a primitive it has to
+    // clip in a later view lands in the first view's layer, or nowhere. On this driver a multiview
+    // rendering pass is recorded one view at a time (a one-bit view mask each; graph::Executor), and
+    // each multiview pipeline has a variant per view (Pipeline::handle).
+    bool multiviewOneViewAtATime() const { return multiviewOneViewAtATime_; }
     // "push descriptors", or "descriptor sets" and why.
     std::string describeDescriptorBinding() const;
 
@@ -97,6 +102,7 @@ private:
 
     bool validate_ = false;
     bool hasPushDescriptors_ = false;
+    bool multiviewOneViewAtATime_ = false;
     DescriptorBinding descriptorBinding_ = DescriptorBinding::Sets;
     bool echoMessages_ = true;
     bool debugUtils_ = false;

@@ -65,7 +65,7 @@ void uploadImageOnce(const Context& context, const Image& image, std::span<const
         dependency.pImageMemoryBarriers = &barrier;
         vkCmdPipelineBarrier2(cmd, &dependency);
         VkBufferImageCopy region{};
-        region.imageSubresource = {image.aspects(), 0, 0, 1};
+        region.imageSubresource = {image.aspects(), 0, 0, info.layers};
         region.imageExtent = {info.width, info.height, 1};
         vkCmdCopyBufferToImage(cmd, staging.handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
         barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;

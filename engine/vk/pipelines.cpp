@@ -4,6 +4,8 @@
 #include "engine/vk/descriptors.h"
 #include "shaders/embedded.h"
 
+#include <bit>
+#include <stdexcept>
 #include <utility>
 
 namespace phantom::vk {
@@ -90,7 +92,15 @@ PipelineLayout& PipelineLayout::operator=(PipelineLayout&& other) noexcept {
 
 Pipeline::Pipeline(const Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc,
                    const std::string& name)
-    : device_(context.device()) {
+    : device_(context.device()), viewMask_(desc.viewMask) {
+    if (context.multiviewOneViewAtATime() && std::popcount(desc.viewMask) > 1) {
+        GraphicsPipelineDesc oneView = desc;
+        for (uint32_t mask = desc.viewMask; mask != 0; mask &= mask - 1) {
+            oneView.viewMask = mask & (~mask + 1);
+            Pipeline variant(context, layout, oneView, name + ".view" + std::to_string(std::countr_zero(mask)));
+            oneViewVariants_.emplace_back(oneView.viewMask, std::exchange(variant.pipeline_, VK_NULL_HANDLE));
+        }
+    }
     ShaderModule vertex(context, desc.vertexShader);
     std::optional<ShaderModule> fragment;
     std::vector<VkPipelineShaderStageCreateInfo> stages;
@@ -195,15 +205,32 @@ Pipeline::Pipeline(const Context& context, const PipelineLayout& layout, const s
     setName(context, VK_OBJECT_TYPE_PIPELINE, pipeline_, name);
 }
 
-Pipeline::~Pipeline() {
+VkPipeline Pipeline::handle(uint32_t renderingViewMask) const {
+    if (renderingViewMask == viewMask_) return pipeline_;
+    for (const auto& [mask, variant] : oneViewVariants_) {
+        if (mask == renderingViewMask) return variant;
+    }
+    throw std::logic_error("pipeline of view mask " + std::to_string(viewMask_) + " bound in a rendering pass of view mask " +
+                           std::to_string(renderingViewMask));
+}
+
+void Pipeline::destroy() {
     if (pipeline_) vkDestroyPipeline(device_, pipeline_, nullptr);
+    for (const auto& [mask, variant] : oneViewVariants_) vkDestroyPipeline(device_, variant, nullptr);
+    oneViewVariants_.clear();
+}
+
+Pipeline::~Pipeline() {
+    destroy();
 }
 
 Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
     if (this != &other) {
-        if (pipeline_) vkDestroyPipeline(device_, pipeline_, nullptr);
+        destroy();
         device_ = std::exchange(other.device_, VK_NULL_HANDLE);
         pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
+        viewMask_ = other.viewMask_;
+        oneViewVariants_ = std::exchange(other.oneViewVariants_, {});
     }
     return *this;
 }

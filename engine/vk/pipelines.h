@@ -81,10 +81,18 @@ public:
     Pipeline& operator=(Pipeline&& other) noexcept;
 
     VkPipeline handle() const { return pipeline_; }
+    // The pipeline for a rendering pass begun with `renderingViewMask`: this one, or on a driver
+    // that renders multiview one view at a time (Context::multiviewOneViewAtATime) the variant for
+    // that view. Throws std::logic_error for a mask it was not built for.
+    VkPipeline handle(uint32_t renderingViewMask) const;
 
 private:
+    void destroy();
+
     VkDevice device_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
+    uint32_t viewMask_ = 0;
+    std::vector<std::pair<uint32_t, VkPipeline>> oneViewVariants_;  // (one-bit view mask, pipeline)
 };
 
 // Descriptor writes, collected while recording and bound in one call (pushed, or as one set).

@@ -11,13 +11,14 @@
 #include "lights.glsl"
 #define CAMERA_STATE_BINDING 6
 #include "camera_state.glsl"
+#include "view_images.glsl"
 
 const uint kMaxShadedLights = 256u;  // 16 KiB, the uniform buffer range every device allows
 
-layout(set = 0, binding = 0) uniform sampler2D cameraLinear;
-layout(set = 0, binding = 1) uniform sampler2D surfacePosition;
-layout(set = 0, binding = 2) uniform sampler2D surfaceNormal;
-layout(set = 0, binding = 3) uniform sampler2D shadowMask;
+layout(set = 0, binding = 0) uniform ViewSampler cameraLinear;
+layout(set = 0, binding = 1) uniform ViewSampler surfacePosition;
+layout(set = 0, binding = 2) uniform ViewSampler surfaceNormal;
+layout(set = 0, binding = 3) uniform ViewSampler shadowMask;
 // The listed lights in list order (light_gather.comp), cone.w: the mask slot + 1 (0: unshadowed).
 layout(set = 0, binding = 4, std140) uniform GatheredLights {
     Light lights[kMaxShadedLights];
@@ -61,8 +62,8 @@ vec3 litIrradiance(vec3 point, vec3 normal, uvec4 maskBits) {
 
 void main() {
     const ivec2 pixel = ivec2(gl_FragCoord.xy);
-    const vec3 d = texelFetch(cameraLinear, pixel, 0).rgb;
-    const vec4 surface = texelFetch(surfacePosition, pixel, 0);
+    const vec3 d = VIEW_TEXEL(cameraLinear, pixel).rgb;
+    const vec4 surface = VIEW_TEXEL(surfacePosition, pixel);
     const float f = push.mode.y;
     const bool brighten = push.mode.x < 0.5;
     const uint kind = uint(surface.w + 0.5);
@@ -78,8 +79,8 @@ void main() {
         outColor = vec4(brighten ? d : f * d, 1.0);
         return;
     }
-    const vec3 n = texelFetch(surfaceNormal, pixel, 0).xyz;
-    const uvec4 maskBits = uvec4(texelFetch(shadowMask, pixel, 0));
+    const vec3 n = VIEW_TEXEL(surfaceNormal, pixel).xyz;
+    const uvec4 maskBits = uvec4(VIEW_TEXEL(shadowMask, pixel));
     const vec3 sum = litIrradiance(surface.xyz, n, maskBits);
     if (kind >= 2u) {
         const uint a = 4u * (kind - 2u);

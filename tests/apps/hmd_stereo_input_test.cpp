@@ -16,7 +16,10 @@ const std::string kData = PHANTOM_TEST_DATA;
 const std::string kLeft = " --input '" + kData + "/calib/left01.jpg'";
 const std::string kRight = " --input-right '" + kData + "/calib/right01.jpg'";
 
+// A scene with nothing but the demo's marker: the stereo input is checked when the run opens it.
 phantom::testing::ProgramRun runHmd(const std::string& arguments, const fs::path& directory) {
+    std::ofstream(directory / "scene.json")
+        << R"({"version": 1, "input": "demo", "markers": {"family": "tag36h11", "tags": [{"id": 0, "size": 0.16}]}})";
     return phantom::testing::runProgram(PHANTOM_HMD_PATH, "--scene scene.json --stereo " + arguments, directory);
 }
 

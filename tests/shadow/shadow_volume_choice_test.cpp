@@ -1,13 +1,16 @@
 // The per-light decisions of the shadow volumes against brute force: z-fail exactly when some
 // point of the near rectangle has its segment to the light blocked by the occluder's box (checked
 // by sampling the rectangle and slab-testing each segment), and a light scissor that holds the
-// projection of every sampled point of the range sphere.
+// projection of every sampled point of the range sphere; for the two eyes of a stereo pair, z-fail
+// when either eye's near rectangle is blocked and a scissor holding both eyes' rectangles.
 #include "passes/shadow_volume_choice.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <random>
+#include <tuple>
+#include <vector>
 
 namespace phantom::passes {
 namespace {
@@ -149,6 +152,51 @@ TEST(LightScissor, UnboundedNearAndBehindLights) {
     light.vector = {0, -1, 0};
     light.range = 0.0f;
     EXPECT_EQ(lightScissor(view, light).width, view.width);
+}
+
+// A view like forwardView with its camera moved to x = `x` (world), still looking along +z.
+ShadowView viewAt(double x) {
+    ShadowView view = forwardView();
+    view.cameraFromWorld[3][0] = -x;
+    return view;
+}
+
+TEST(StereoShadowChoices, ZFailWhenEitherEyeNeedsItAndOneScissorForBoth) {
+    const std::vector<ShadowView> eyes{viewAt(0.0), viewAt(2.0)};
+    ShadowLight light;
+    light.vector = {0.0f, 0.0f, -10.0f};
+    // Between the right eye and the light behind it, but not on the left eye's side.
+    const WorldBounds box{{1.5, -1, -3}, {2.5, 1, -2}};
+    ASSERT_FALSE(anyNearPointBlocked(eyes[0], light, box));
+    ASSERT_TRUE(anyNearPointBlocked(eyes[1], light, box));
+    const std::span<const WorldBounds> occluders(&box, 1);
+    EXPECT_EQ(chooseStencilMode(eyes[0], light, occluders), StencilMode::ZPass);
+    EXPECT_EQ(chooseStencilModeOverViews(eyes, light, occluders), StencilMode::ZFail);
+    EXPECT_EQ(chooseStencilModeOverViews(std::span(eyes).first(1), light, occluders), StencilMode::ZPass);
+    EXPECT_EQ(chooseStencilModeOverViews(eyes, light, occluders, StencilMode::ZPass), StencilMode::ZPass);
+
+    ShadowLight lamp;
+    lamp.vector = {1.0f, 0.2f, 5.0f};
+    lamp.range = 0.5f;
+    const PixelRect left = lightScissor(eyes[0], lamp), right = lightScissor(eyes[1], lamp);
+    ASSERT_FALSE(left.empty());
+    ASSERT_FALSE(right.empty());
+    ASSERT_NE(left.x, right.x);  // the eyes see the lamp in different places
+    const PixelRect both = lightScissorOverViews(eyes, lamp);
+    for (const PixelRect& eye : {left, right}) {
+        EXPECT_LE(both.x, eye.x);
+        EXPECT_LE(both.y, eye.y);
+        EXPECT_GE(both.x + int64_t{both.width}, eye.x + int64_t{eye.width});
+        EXPECT_GE(both.y + int64_t{both.height}, eye.y + int64_t{eye.height});
+    }
+    EXPECT_EQ(both.x, std::min(left.x, right.x));
+    EXPECT_EQ(both.x + int64_t{both.width}, std::max(left.x + int64_t{left.width}, right.x + int64_t{right.width}));
+    // An eye that does not see the light adds nothing.
+    lamp.vector = {-1.0f, 0.2f, 5.0f};
+    const std::vector<ShadowView> apart{viewAt(0.0), viewAt(40.0)};
+    ASSERT_TRUE(lightScissor(apart[1], lamp).empty());
+    const PixelRect only = lightScissorOverViews(apart, lamp), leftOnly = lightScissor(apart[0], lamp);
+    EXPECT_EQ(std::tie(only.x, only.y, only.width, only.height), std::tie(leftOnly.x, leftOnly.y, leftOnly.width, leftOnly.height));
 }
 
 }  // namespace
