@@ -201,8 +201,8 @@ phantom::lighting::GpuLight pointLight(const glm::vec3& position, const glm::vec
 // lights and meshes, rendered from that eye's camera: the left camera at the pose the GPU read
 // for the last frame (--stats' camera state), the right one through the calibrated extrinsics;
 // at most 1 sRGB level off the edges where a rasteriser may disagree, but for a few pixels on the
-// bunny (5 of some 10,000 at this pose) that a mono run renders alike up to 4 levels darker. The
-// left eye equals the mono run.
+// bunny (2 and 3 at this pose, the same spot in both eyes) that a mono run renders alike up to 4
+// levels darker. The left eye equals the mono run.
 TEST(PhantomHmdStereoScene, EachEyeOfALitSceneMatchesTheEmbreeReference) {
     const fs::path dir = freshDirectory("stereo-scene-lit");
     copySceneFiles(dir);
