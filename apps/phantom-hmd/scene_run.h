@@ -7,6 +7,7 @@
 #include "apps/common/cli.h"
 #include "apps/phantom-hmd/frame_output.h"
 #include "apps/phantom-hmd/input_loss.h"
+#include "apps/phantom-hmd/stereo_input.h"
 
 #include <cstdint>
 #include <optional>
@@ -50,6 +51,9 @@ struct SceneRunOptions {
     InputLossOptions inputLoss{};  // what a camera that goes away mid-run does (input_loss.h)
     FrameOutputOptions frameOutput{};  // --video, --frames-out
     bool quiet = false;                // no progress line
+    // --stereo: both eyes through one graph of two views (scene_frame.h); the tracked camera is the
+    // stereo calibration's left one, in place of the scene's camera.
+    std::optional<StereoInputOptions> stereo{};
 };
 
 int runScene(const SceneRunOptions& options);
