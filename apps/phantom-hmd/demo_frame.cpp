@@ -9,8 +9,17 @@ namespace phantom::apps {
 
 using namespace phantom::graph;
 
-void generateCameraFrame(uint64_t frameIndex, uint32_t width, uint32_t height, uint8_t* rgba) {
-    const uint32_t bar = static_cast<uint32_t>((frameIndex * 7) % std::max(width, 1u));
+namespace {
+
+// In stereo the right eye sees the bar this many pixels further left, as both eyes would see a bar
+// nearer than the background: the two layers differ, so a swapped or duplicated eye shows.
+constexpr uint32_t kRightEyeBarDisparity = 12;
+
+}  // namespace
+
+void generateCameraFrame(uint64_t frameIndex, uint32_t width, uint32_t height, uint8_t* rgba, uint32_t barDisparity) {
+    const uint32_t columns = std::max(width, 1u);
+    const uint32_t bar = static_cast<uint32_t>((frameIndex * 7 + columns - barDisparity % columns) % columns);
     for (uint32_t y = 0; y < height; ++y) {
         for (uint32_t x = 0; x < width; ++x) {
             const bool dark = ((x / 32) + (y / 32)) % 2 == 0;
@@ -29,7 +38,7 @@ DemoFrame::DemoFrame(vk::Context& context, const DemoSize& size, uint32_t frames
       size_(size),
       spin_(context),
       composite_(context, kOutputFormat, size.views > 1 ? (1u << size.views) - 1 : 0),
-      camera_(context, size.width, size.height, framesInFlight, passes::PixelLayout::RGBA8),
+      camera_(context, size.width, size.height, framesInFlight, passes::PixelLayout::RGBA8, size.views),
       cameraFrame_(size_t{size.width} * size.height * 4),
       outputs_(context, size.width, size.height, size.views, framesInFlight) {}
 
@@ -47,9 +56,11 @@ GraphDecl DemoFrame::buildGraph() {
 }
 
 std::chrono::steady_clock::time_point DemoFrame::prepare(Executor& executor, uint32_t slot, uint64_t frameIndex) {
-    generateCameraFrame(frameIndex, size_.width, size_.height, cameraFrame_.data());
     const auto captured = std::chrono::steady_clock::now();
-    camera_.write(slot, cameraFrame_.data(), size_t{size_.width} * 4);
+    for (uint32_t view = 0; view < size_.views; ++view) {
+        generateCameraFrame(frameIndex, size_.width, size_.height, cameraFrame_.data(), view * kRightEyeBarDisparity);
+        camera_.write(slot, cameraFrame_.data(), size_t{size_.width} * 4, view);
+    }
     camera_.bind(executor, slot);
     outputs_.bind(executor, slot);
     return captured;

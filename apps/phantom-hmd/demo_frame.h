@@ -24,8 +24,9 @@ struct DemoSize {
 };
 
 // The synthetic camera: a checkerboard under a slow colour gradient with a bar sweeping across,
-// as sRGB-encoded RGBA8. Pure, so tests can compare against it.
-void generateCameraFrame(uint64_t frameIndex, uint32_t width, uint32_t height, uint8_t* rgba);
+// as sRGB-encoded RGBA8, the bar `barDisparity` pixels further left (the right eye's image in
+// stereo). Pure, so tests can compare against it.
+void generateCameraFrame(uint64_t frameIndex, uint32_t width, uint32_t height, uint8_t* rgba, uint32_t barDisparity = 0);
 
 class DemoFrame {
 public:
