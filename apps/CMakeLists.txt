@@ -22,6 +22,7 @@ target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common n
 # The scene runtime: capture, tracking, and the scene's frame (OpenCV and the engine's loaders).
 add_library(phantom_scene_runtime STATIC
   phantom-hmd/input_loss.cpp
+  phantom-hmd/live_probe.cpp
   phantom-hmd/scene_assets.cpp
   phantom-hmd/scene_frame.cpp
   phantom-hmd/scene_limits.cpp
@@ -50,8 +51,11 @@ add_executable(phantom-conformance
   phantom-conformance/case_light_phantom_brighten.cpp
   phantom-conformance/case_light_phantom_darken_f005.cpp
   phantom-conformance/case_light_phantom_darken_f1.cpp
+  phantom-conformance/case_live_probe_smoothing.cpp
+  phantom-conformance/case_live_probe_sun.cpp
   phantom-conformance/case_lighting_bad_input.cpp
   phantom-conformance/case_list.cpp
+  phantom-conformance/case_mirror_ball_unwrap.cpp
   phantom-conformance/case_passes.cpp
   phantom-conformance/case_phantom_quads.cpp
   phantom-conformance/case_phantom_shadow_on_object.cpp

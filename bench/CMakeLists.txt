@@ -33,3 +33,6 @@ target_link_libraries(phantom_table_plot PRIVATE CLI11::CLI11)
 
 add_executable(phantom_descriptor_bind_bench descriptor_bind_bench.cpp)
 target_link_libraries(phantom_descriptor_bind_bench PRIVATE phantom_graph_exec benchmark::benchmark)
+
+add_executable(phantom_live_probe_bench live_probe_bench.cpp)
+target_link_libraries(phantom_live_probe_bench PRIVATE phantom_passes phantom_sh phantom_track)

@@ -51,6 +51,7 @@ if(NOT PHANTOM_CORE_ONLY)
     sh/irradiance.cpp
     sh/latlong_projection.cpp
     sh/lighting_order.cpp
+    sh/live_placement.cpp
     sh/probe.cpp
     sh/probe_blend.cpp
     sh/probe_io.cpp
@@ -67,6 +68,7 @@ if(NOT PHANTOM_CORE_ONLY)
     reference/fire_reference.cpp
     reference/irradiance_reference.cpp
     reference/light_reference.cpp
+    reference/mirror_ball_reference.cpp
     reference/shadow_reference.cpp
     reference/transfer_reference.cpp)
   target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene phantom_lighting PRIVATE phantom_bake embree)

@@ -12,13 +12,16 @@ add_library(phantom_passes STATIC
   fullscreen_image.cpp
   light_shading.cpp
   lit_surfaces.cpp
+  mirror_ball_unwrap.cpp
   mixed_reality_lighting.cpp
   phantom_depth.cpp
   plane_irradiance.cpp
   readback.cpp
   real_composite.cpp
   receiver_shadow.cpp
+  sh_placement.cpp
   sh_projection.cpp
+  sh_smoothing.cpp
   sh_vertex_lighting.cpp
   shadow_mask.cpp
   shadow_mask_bits.cpp

@@ -2,6 +2,7 @@
 
 #include "engine/graph/execute.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace phantom::passes {
@@ -19,7 +20,7 @@ struct Push {
 
 }  // namespace
 
-ShProjectionPass::ShProjectionPass(const vk::Context& context, uint32_t framesInFlight)
+ShProjectionPass::ShProjectionPass(const vk::Context& context, uint32_t framesInFlight, Refresh refresh)
     : sampler_(context, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, "sh_projection.sampler"),
       partialLayout_(context,
                      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
@@ -31,7 +32,8 @@ ShProjectionPass::ShProjectionPass(const vk::Context& context, uint32_t framesIn
                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
                     sizeof(Push), VK_SHADER_STAGE_COMPUTE_BIT, "sh_project_reduce.layout"),
       reduce_(context, reduceLayout_, "sh_project_reduce.comp", "sh_project_reduce"),
-      slotVersion_(framesInFlight, 0) {}
+      refresh_(refresh),
+      slotVersion_(framesInFlight, refresh == Refresh::FrameOfChange ? probeVersion_ : 0) {}
 
 BufferRef ShProjectionPass::add(GraphBuilder& graph, ImageRef probe, BufferRef coefficients, uint32_t width,
                                   uint32_t height, uint32_t bands, Pixels pixels) {
@@ -45,7 +47,11 @@ BufferRef ShProjectionPass::add(GraphBuilder& graph, ImageRef probe, BufferRef c
         return [this, probe = probe, target = partials, push](PassContext& ctx) {
             projectingThisFrame_ = slotVersion_.at(ctx.slot) != probeVersion_;
             if (!projectingThisFrame_) return;
-            slotVersion_[ctx.slot] = probeVersion_;
+            if (refresh_ == Refresh::FrameOfChange) {
+                std::fill(slotVersion_.begin(), slotVersion_.end(), probeVersion_);
+            } else {
+                slotVersion_[ctx.slot] = probeVersion_;
+            }
             ++projections_;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, partial_.handle());
             vk::DescriptorPush()

@@ -24,7 +24,13 @@ public:
     // Where the lat-long pixels sit (engine/sh/probe.h's LatLongPixels; docs/sh-conventions.md).
     enum class Pixels { OpenExr, Centred };
 
-    ShProjectionPass(const vk::Context& context, uint32_t framesInFlight);
+    // Which frames project after probeChanged(). EverySlot: the probe image lives across frames, so
+    // each frame slot projects it once into its own coefficients. FrameOfChange: the probe image is
+    // written by the frame that uses it (a live probe's unwrap, a transient), so only the next frame
+    // projects, and the other slots' coefficients are left as they were (not to be read).
+    enum class Refresh { EverySlot, FrameOfChange };
+
+    ShProjectionPass(const vk::Context& context, uint32_t framesInFlight, Refresh refresh = Refresh::EverySlot);
     graph::BufferRef add(graph::GraphBuilder& graph, graph::ImageRef probe, graph::BufferRef coefficients,
                            uint32_t width, uint32_t height, uint32_t bands, Pixels pixels);
     // Call when the probe image's content changed (before the frame that uses it).
@@ -38,6 +44,7 @@ private:
     vk::Pipeline partial_;
     vk::PipelineLayout reduceLayout_;
     vk::Pipeline reduce_;
+    Refresh refresh_;
     uint64_t probeVersion_ = 1;
     std::vector<uint64_t> slotVersion_;
     bool projectingThisFrame_ = false;

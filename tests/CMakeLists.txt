@@ -71,6 +71,7 @@ add_executable(phantom_sh_tests
   sh/latlong_convention_test.cpp
   sh/latlong_projection_test.cpp
   sh/lighting_order_test.cpp
+  sh/live_placement_test.cpp
   sh/probe_data_test.cpp
   sh/probe_blend_test.cpp
   sh/projection_test.cpp

@@ -19,6 +19,9 @@ std::vector<ConformanceCase> environmentLightingCases() {
         {"sh_vertex_lighting_bunny", runShVertexLightingBunny, false},
         {"receiver_shadow_attenuation", runReceiverShadowAttenuation, false},
         {"sh_projection_gpu_matches_cpu", runShProjectionGpuMatchesCpu, false},
+        {"mirror_ball_unwrap_recovers_probe", runMirrorBallUnwrapRecoversProbe, false},
+        {"live_probe_smoothing_step", runLiveProbeSmoothingStep, false},
+        {"live_probe_sun_casts_shadow", runLiveProbeSunCastsShadow, false},
     };
 }
 

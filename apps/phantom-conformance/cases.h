@@ -22,6 +22,9 @@ CaseResult runValidationCatchesAMissingBarrier(vk::Context& context);
 CaseResult runShVertexLightingBunny(vk::Context& context);
 CaseResult runReceiverShadowAttenuation(vk::Context& context);
 CaseResult runShProjectionGpuMatchesCpu(vk::Context& context);
+CaseResult runMirrorBallUnwrapRecoversProbe(vk::Context& context);
+CaseResult runLiveProbeSmoothingStep(vk::Context& context);
+CaseResult runLiveProbeSunCastsShadow(vk::Context& context);
 
 CaseResult runShadowBoxPointLightZPass(vk::Context& context);
 CaseResult runShadowCameraInsideVolume(vk::Context& context);

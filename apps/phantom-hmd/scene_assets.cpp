@@ -7,6 +7,7 @@
 #include "engine/track/demo_camera.h"
 #include "engine/track/phantom_trace.h"
 #include "engine/track/tag_pose.h"
+#include "passes/sh_projection.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -32,6 +33,14 @@ auto atField(const scene::SceneDesc& scene, const std::string& field, F&& load) 
     } catch (const std::exception& e) {
         throw SceneError(scene.file, field, e.what());
     }
+}
+
+// The first `bands` bands of `sh`.
+sh::ShRgb truncated(const sh::ShRgb& sh, int bands) {
+    sh::ShRgb out = sh;
+    out.bands = bands;
+    out.coefficients.resize(sh::coefficientCount(bands));
+    return out;
 }
 
 // The rotation part of a rigid transform with uniform scale.
@@ -145,6 +154,47 @@ std::optional<scene::ShadowCaster> casterFor(const scene::Mesh& mesh, const std:
     std::optional<scene::ShadowCaster> caster = scene::buildShadowCaster(mesh, &report);
     std::printf("  %s\n", report.summary(name).c_str());
     return caster;
+}
+
+SceneLiveProbe liveProbeFor(const scene::SceneDesc& scene, const scene::ProbeDesc& desc) {
+    const scene::MirrorBallDesc& m = *desc.mirrorBall;
+    const glm::dmat4 worldFromProbe = scene.worldFromLocal(desc.pose);
+    SceneLiveProbe live;
+    live.ball.centre = glm::dvec3(worldFromProbe[3]);
+    live.ball.radius = m.radius;
+    live.ball.worldFromProbe = rotationOf(worldFromProbe);
+    live.ball.exposure = m.exposure * desc.intensity;
+    live.ball.maxRimAngleDegrees = m.rimDegrees;
+    live.ball.width = static_cast<uint32_t>(m.width);
+    live.ball.height = static_cast<uint32_t>(m.height);
+    live.every = static_cast<uint32_t>(m.every);
+    live.timeConstantFrames = m.timeConstantFrames;
+    return live;
+}
+
+// Each SH-lit object's and receiver's share of the live probe at its position; what the file
+// probes give it is the rest (docs/live-probe.md).
+void addLiveShares(const scene::SceneDesc& scene, const std::vector<sh::PlacedSh>& fileProbes, SceneAssets& assets) {
+    if (assets.bands > static_cast<int>(passes::ShProjectionPass::kMaxBands)) {
+        throw SceneError(scene.file, "lighting.bands",
+                         std::to_string(assets.bands) + " bands: a live probe is projected on the GPU with at most " +
+                             std::to_string(passes::ShProjectionPass::kMaxBands) + " (set lighting.bands)");
+    }
+    std::vector<sh::PlacedSh> files = fileProbes;
+    for (sh::PlacedSh& p : files) p.sh = truncated(p.sh, assets.bands);
+    const SceneLiveProbe& live = *assets.liveProbe;
+    auto shareAt = [&](const glm::dmat4& worldFromModel) {
+        return sh::liveShare(files, live.ball.centre, live.ball.worldFromProbe, worldFromModel, assets.bands);
+    };
+    for (SceneObject& object : assets.objects) {
+        if (!object.bake) continue;
+        object.live = shareAt(object.worldFromModel);
+        object.lighting = object.live->fixedShare;
+    }
+    for (SceneReceiver& receiver : assets.receivers) {
+        receiver.live = shareAt(assets.phantoms[receiver.phantom].worldFromModel);
+        receiver.lighting = receiver.live->fixedShare;
+    }
 }
 
 // Virtual lights, fires, compositing and shadows (docs/scene-format.md, docs/lights.md).
@@ -281,6 +331,10 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
     for (size_t i = 0; i < probeDescs.size(); ++i) {
         const scene::ProbeDesc& desc = probeDescs[i];
         const std::string field = scene.probe ? std::string("probe") : "probes[" + std::to_string(i) + "]";
+        if (desc.mirrorBall) {
+            assets.liveProbe = liveProbeFor(scene, desc);
+            continue;
+        }
         const sh::Probe probe = atField(scene, field + ".file", [&] {
             sh::ProbeLoadOptions options;
             options.clampNonFinite = desc.clampNonFinite;
@@ -293,16 +347,19 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
         const glm::dmat4 worldFromProbe = scene.worldFromLocal(desc.pose);
         probes.push_back({glm::dvec3(worldFromProbe[3]), sh::rotate(lighting, rotationOf(worldFromProbe))});
     }
-    const bool probeLighting = !probes.empty();
+    const bool probeLighting = !probes.empty() || assets.liveProbe;
     assets.bakedBands = probeLighting ? bakedBands : 0;
     auto lightingAt = [&](const glm::dmat4& worldFromModel) {
         return sh::rotate(sh::blendProbes(probes, glm::dvec3(worldFromModel[3])), glm::transpose(rotationOf(worldFromModel)));
     };
-    for (SceneObject& object : assets.objects) {
-        if (object.bake) object.lighting = lightingAt(object.worldFromModel);
+    if (!probes.empty()) {
+        for (SceneObject& object : assets.objects) {
+            if (object.bake) object.lighting = lightingAt(object.worldFromModel);
+        }
+        for (SceneReceiver& receiver : assets.receivers) receiver.lighting = lightingAt(assets.phantoms[receiver.phantom].worldFromModel);
     }
-    for (SceneReceiver& receiver : assets.receivers) receiver.lighting = lightingAt(assets.phantoms[receiver.phantom].worldFromModel);
     assets.bands = probeLighting ? chooseBands(scene, assets) : 0;
+    if (assets.liveProbe) addLiveShares(scene, probes, assets);
     loadLighting(scene, assets);
     return assets;
 }

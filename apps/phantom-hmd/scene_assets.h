@@ -8,11 +8,13 @@
 #include "engine/scene/mesh.h"
 #include "engine/scene/shadow_caster.h"
 #include "engine/scene/scene_file.h"
+#include "engine/sh/live_placement.h"
 #include "engine/sh/probe.h"
 #include "engine/track/marker_map.h"
 #include "engine/track/tracker.h"
 #include "passes/fire_params.h"
 #include "passes/light_types.h"
+#include "passes/mirror_ball_unwrap.h"
 #include "passes/real_composite.h"
 #include "passes/shadow_volume_choice.h"
 
@@ -38,6 +40,7 @@ struct SceneObject {
     glm::dmat4 worldFromModel{1.0};
     glm::dvec3 albedo{0.8};
     sh::ShRgb lighting;  // the probe in the object's model frame, the frame its transfer was baked in
+    std::optional<sh::LiveShare> live;  // with a live probe: its share (lighting is then the file probes')
     std::optional<scene::ShadowCaster> caster;
 };
 
@@ -61,6 +64,14 @@ struct SceneReceiver {
     size_t phantom = 0;  // index into SceneAssets::phantoms
     bake::BakeFile bake;
     sh::ShRgb lighting;  // the probe in the phantom's model frame
+    std::optional<sh::LiveShare> live;
+};
+
+// A probe measured from the live camera (docs/live-probe.md).
+struct SceneLiveProbe {
+    passes::MirrorBall ball;
+    uint32_t every = 1;               // frames between measurements
+    double timeConstantFrames = 4.0;  // of the smoothing
 };
 
 struct SceneAssets {
@@ -72,6 +83,7 @@ struct SceneAssets {
     std::vector<ScenePhantom> phantoms;
     std::vector<SceneObject> objects;
     std::vector<SceneReceiver> receivers;
+    std::optional<SceneLiveProbe> liveProbe;
     std::vector<SceneLight> lights;
     std::vector<SceneFire> fires;
     passes::RealCompositeMode compositing;

@@ -99,6 +99,7 @@ SceneFrame::SceneFrame(vk::Context& context, const SceneAssets& assets, uint32_t
         gpu.bakedBands = receiver.bake.header.order;
         receivers_.push_back(std::move(gpu));
     }
+    if (assets.liveProbe) liveProbe_ = std::make_unique<LiveProbe>(context, assets, framesInFlight);
     if (assets.lit()) {
         lighting_ = std::make_unique<passes::MixedRealityLighting>(context, kDepthStencilFormat, kOutputFormat);
         fireParticles_ = std::make_unique<passes::FireParticlesPass>(context);
@@ -165,6 +166,8 @@ GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
     cameraStateRef_ = cameraStates_.import(graph);
 
     const ImageRef camera = camera_.add(graph);
+    std::optional<LiveLighting> live;
+    if (liveProbe_ && environmentDrawsOnCamera()) live = liveProbe_->add(graph, camera, cameraStateRef_, state.viewFromWorld.has_value());
     ImageRef out;
     if (!lighting_ && !environmentDrawsOnCamera()) {
         out = addRealWorld(graph, camera, outputRef, true);
@@ -176,7 +179,7 @@ GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
             real = addRealWorld(graph, camera, graph.createImage("frame_linear", {kLinearFormat, width_, height_, 1, false}),
                                 false);
         }
-        if (environmentDrawsOnCamera()) real = addEnvironment(graph, real);
+        if (environmentDrawsOnCamera()) real = addEnvironment(graph, real, live);
         out = lighting_ ? addVirtualLights(graph, state, real, outputRef) : encode_.add(graph, real, outputRef);
     }
     graph.markOutput(passes::addReadback(graph, "readback", out, readbackRef));
@@ -195,7 +198,7 @@ ImageRef SceneFrame::addRealWorld(GraphBuilder& graph, ImageRef camera, ImageRef
 
 // Environment lighting: the receivers' phantom shadows on the camera pixels, and (without virtual
 // lights) the SH-lit objects depth-tested against the phantoms.
-ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame) {
+ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame, const std::optional<LiveLighting>& live) {
     if (!receivers_.empty() || !objects_.empty()) {
         std::vector<passes::PhantomMesh> phantoms;
         for (size_t i = 0; i < phantoms_.size(); ++i) {
@@ -218,8 +221,9 @@ ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame) {
             receiver.vertexCount = mesh.vertexCount;
             receiver.indexCount = mesh.indexCount;
             receiver.bakedBands = r.bakedBands;
-            const BufferRef lighting = importStatic(graph, "receiver" + std::to_string(i) + ".lighting", r.lighting,
-                                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+            const BufferRef lighting = live ? live->receivers[i]
+                                            : importStatic(graph, "receiver" + std::to_string(i) + ".lighting", r.lighting,
+                                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
             target = receiverShadow_.addDepthTested(graph, target, receiver, lighting, mesh.worldFromModel, cameraStateRef_,
                                                     static_cast<uint32_t>(bands_), "receiver_shadow." + std::to_string(i));
         }
@@ -235,7 +239,8 @@ ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame) {
             object.indexCount = o.mesh.indexCount;
             object.transferStride = o.stride;
             object.bakedBands = o.bakedBands;
-            const BufferRef lighting = importStatic(graph, name + ".lighting", o.lighting, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+            const BufferRef lighting = live ? *live->objects[i]
+                                            : importStatic(graph, name + ".lighting", o.lighting, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
             const passes::ShDraw draw{o.mesh.worldFromModel, o.albedo, static_cast<uint32_t>(bands_)};
             target = shLighting_.addDepthTested(graph, target, object, lighting, draw, cameraStateRef_,
                                                 "sh_vertex_lighting." + std::to_string(i));
@@ -320,6 +325,7 @@ void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, 
         executor.bindBuffer(lightBufferId_, lightBuffers_[slot].handle());
     }
     for (const StaticImport& import : staticImports_) executor.bindBuffer(import.id, import.buffer);
+    if (liveProbe_) liveProbe_->bind(executor);
     outputs_.bind(executor, slot);
 }
 

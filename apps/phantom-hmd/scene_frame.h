@@ -9,6 +9,7 @@
 // pose: the graph is the same whether tracking holds, is held or is lost.
 #pragma once
 
+#include "apps/phantom-hmd/live_probe.h"
 #include "apps/phantom-hmd/output_slots.h"
 #include "apps/phantom-hmd/scene_assets.h"
 #include "engine/graph/execute.h"
@@ -66,6 +67,8 @@ public:
     // The slot's camera state as the GPU read it (valid once the slot's frame completed).
     passes::GpuCameraState cameraState(uint32_t slot) const { return cameraStates_.read(slot); }
     uint64_t cameraStateAllocations() const { return cameraStates_.allocations(); }
+    // How many frames measured the live probe (0 without one).
+    uint64_t liveProbeMeasurements() const { return liveProbe_ ? liveProbe_->measurements() : 0; }
     const uint8_t* readback(uint32_t slot) const;  // sRGB RGBA8, valid once the slot's frame completed
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
@@ -108,7 +111,7 @@ private:
     bool environmentDrawsOnCamera() const;
     graph::ImageRef addRealWorld(graph::GraphBuilder& graph, graph::ImageRef camera, graph::ImageRef target,
                                     bool intoOutput);
-    graph::ImageRef addEnvironment(graph::GraphBuilder& graph, graph::ImageRef frame);
+    graph::ImageRef addEnvironment(graph::GraphBuilder& graph, graph::ImageRef frame, const std::optional<LiveLighting>& live);
     graph::ImageRef addVirtualLights(graph::GraphBuilder& graph, const SceneFrameState& state, graph::ImageRef camera,
                                         graph::ImageRef output);
     passes::LitMesh litMesh(graph::GraphBuilder& graph, const std::string& name, const GpuMesh& mesh, const glm::vec3& color);
@@ -133,6 +136,7 @@ private:
     passes::ShVertexLightingPass shLighting_;
     // Virtual lights and fire, in lit scenes only.
     const SceneAssets& assets_;
+    std::unique_ptr<LiveProbe> liveProbe_;  // scenes with a mirror-ball probe only
     std::unique_ptr<passes::MixedRealityLighting> lighting_;
     std::unique_ptr<passes::FireParticlesPass> fireParticles_;
     std::unique_ptr<passes::FireGroupsPass> fireGroups_;

@@ -52,7 +52,8 @@ constexpr double kMaxSceneValue = 1e6;        // colours, albedos' and axes' com
 constexpr double kMaxMarkerSize = 10.0;       // metres
 constexpr double kMaxNearPlane = 10.0;        // metres
 constexpr double kMaxScale = 1e4;
-constexpr double kMaxIntensity = 1e6;         // probe scale, light irradiance, fire power
+constexpr double kMaxIntensity = 1e6;
+constexpr double kMaxLiveBallRadius = 10.0;  // metres         // probe scale, light irradiance, fire power
 constexpr double kMaxFocalOrCentre = 1e6;     // pixels
 constexpr double kMaxFilterValue = 1e6;       // One-Euro cutoffs (Hz) and beta
 constexpr double kMaxDegrees = 1e6;
@@ -391,7 +392,23 @@ LightDesc readLight(Fields& f, const SceneDesc& scene, std::set<std::string>& na
 // `placed`: one of `probes`, which needs the position it was taken at.
 ProbeDesc readProbe(Fields& f, bool placed) {
     ProbeDesc probe;
-    probe.file = f.existingFile("file");
+    f.object("mirror_ball", [&](Fields& m) {
+        MirrorBallDesc ball;
+        ball.radius = m.positiveAtMost("radius", kMaxLiveBallRadius);
+        ball.exposure = m.positiveAtMost("exposure", kMaxIntensity, 1.0);
+        ball.rimDegrees = m.within("rim_degrees", 30.0, 89.0, 80.0);
+        ball.every = m.integer("every", 1, 1000, 1);
+        ball.timeConstantFrames = m.within("time_constant_frames", 0.0, 10000.0, 4.0);
+        ball.width = m.integer("width", 8, 1024, 128);
+        ball.height = m.integer("height", 4, 512, 64);
+        probe.mirrorBall = ball;
+    });
+    if (probe.mirrorBall) {
+        if (f.has("file")) f.fail("file", "a mirror-ball probe is measured live: give mirror_ball or file, not both");
+        if (!f.has("position")) f.fail("position", "a mirror-ball probe needs the ball's centre");
+    } else {
+        probe.file = f.existingFile("file");
+    }
     if (placed && !f.has("position")) f.fail("position", "a probe in probes needs the position it was taken at");
     probe.pose = readPlacement(f, false);
     probe.clampNonFinite = f.boolean("clamp_non_finite", false);
@@ -538,6 +555,13 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
         }
     }
     if (!scene.receivers.empty() && !scene.hasProbe()) throw SceneError(file, "probe", "receivers need a probe: add one");
+    const auto live = [](const ProbeDesc& p) { return p.mirrorBall.has_value(); };
+    const size_t liveProbes = static_cast<size_t>((scene.probe && live(*scene.probe) ? 1 : 0) +
+                                                  std::count_if(scene.probes.begin(), scene.probes.end(), live));
+    if (liveProbes > 1) throw SceneError(file, "probes", "at most one probe may be a mirror ball");
+    if (liveProbes == 1 && scene.lighting.errorTarget) {
+        throw SceneError(file, "lighting.error_target", "a live probe's light is not known at load: set lighting.bands instead");
+    }
     return scene;
 }
 

@@ -90,8 +90,20 @@ struct PhantomDesc {
     Placement pose;
 };
 
+// A probe from the live camera (docs/live-probe.md): a mirror ball whose centre is the probe's
+// position, unwrapped from the camera image every `every` frames and smoothed in time.
+struct MirrorBallDesc {
+    double radius = 0.0;              // metres
+    double exposure = 1.0;            // radiance = decoded camera value x exposure
+    double rimDegrees = 80.0;         // the rim beyond this angle from the view is not read
+    int every = 1;                    // frames between measurements
+    double timeConstantFrames = 4.0;  // of the exponential smoothing (0: none)
+    int width = 128, height = 64;     // the unwrapped lat-long probe
+};
+
 struct ProbeDesc {
-    std::filesystem::path file;
+    std::filesystem::path file;  // empty for a live probe
+    std::optional<MirrorBallDesc> mirrorBall;
     Placement pose;  // world-from-probe rotation; the position is where it was taken (`probes` only)
     bool clampNonFinite = false;
     double intensity = 1.0;  // radiance scale (exposure of the probe against the camera)
