@@ -141,7 +141,7 @@ target_compile_definitions(phantom_scene_tests PRIVATE PHANTOM_TEST_DATA="${CMAK
 gtest_discover_tests(phantom_scene_tests DISCOVERY_TIMEOUT 60)
 
 # Scene files: parsing, placements, and the errors that name the file and the field.
-add_executable(phantom_scene_file_tests scene/scene_file_test.cpp)
+add_executable(phantom_scene_file_tests scene/scene_file_test.cpp scene/live_probe_scene_test.cpp)
 target_link_libraries(phantom_scene_file_tests PRIVATE phantom_scene_file opencv_calib3d GTest::gtest_main)
 target_compile_definitions(phantom_scene_file_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_scene_file_tests DISCOVERY_TIMEOUT 60)

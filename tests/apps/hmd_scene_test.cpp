@@ -15,6 +15,8 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
+#include <set>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -491,4 +493,47 @@ TEST(PhantomHmdScene, LosingAndFindingTheTrackKeepsTheGraph) {
             EXPECT_EQ(cameraStateOf(stats, i)["read"]["visible"], visible[i]) << sceneFile << " frame " << i;
         }
     }
+}
+
+// A mirror-ball probe (docs/live-probe.md) lights the bunny and the table's shadow from the camera
+// image, validated and with one graph: its passes run on the async lane, and the bunny's light is
+// the live measurement's: a quarter of the ball's exposure gives the bunny's pixels a quarter of
+// their linear value (the table's shadow ratio does not change with the light's scale).
+TEST(PhantomHmdScene, AMirrorBallProbeLightsTheBunnyFromTheCamera) {
+    std::map<double, cv::Mat> outputs;
+    for (const double exposure : {1.0, 0.25}) {
+        const fs::path dir = freshDirectory("scene-mirror-ball");
+        demoScene(dir, [&](json& scene) {
+            scene["probe"] = {{"mirror_ball", {{"radius", 0.03}, {"exposure", exposure}, {"time_constant_frames", 0}}},
+                              {"position", {0.1, 0.05, 0.03}}};
+        });
+        const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --frames 4 --stats s.json", dir);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        EXPECT_NE(run.output.find("graph recompiled 0 time(s)"), std::string::npos) << run.output;
+        const json stats = json::parse(std::ifstream(dir / "s.json"));
+        std::set<std::string> asyncPasses;
+        for (const json& pass : stats["passes"]) {
+            if (pass["queue"] == "async-compute") asyncPasses.insert(pass["name"].get<std::string>());
+        }
+        for (const char* name : {"mirror_ball_unwrap", "sh_project_partial", "sh_project_reduce", "sh_smoothing",
+                                 "sh_placement:object0", "sh_placement:receiver0"}) {
+            EXPECT_TRUE(asyncPasses.count(name)) << name;
+        }
+        outputs[exposure] = readOutput(dir / "phantom-out" / "frame.png");
+    }
+    const auto linear = [](uint8_t v) {
+        const double e = v / 255.0;
+        return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+    };
+    std::vector<double> ratios;
+    for (int y = 0; y < 480; ++y) {
+        for (int x = 0; x < 640; ++x) {
+            const cv::Vec3b bright = outputs[1.0].at<cv::Vec3b>(y, x), dim = outputs[0.25].at<cv::Vec3b>(y, x);
+            if (bright[1] < 80 || std::abs(int(bright[1]) - int(dim[1])) < 10) continue;  // not the bunny
+            ratios.push_back(linear(dim[1]) / linear(bright[1]));
+        }
+    }
+    ASSERT_GT(ratios.size(), 2000u);  // the bunny covers many thousand pixels
+    std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+    EXPECT_NEAR(ratios[ratios.size() / 2], 0.25, 0.01);
 }
