@@ -79,9 +79,12 @@ void passTimes(vk::Context& context, uint32_t latLongWidth) {
     std::memset(state.mapped(), 0, passes::ShSmoothingPass::kStateBytes);
     vk::Buffer record(context, {sizeof(passes::GpuShPlacement), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::HostAccess::Upload, {}}, "share");
     std::memset(record.mapped(), 0, sizeof(passes::GpuShPlacement));
+    // The object's lighting stays in device memory, as the vertex lighting would read it.
+    vk::Buffer lighting(context, {passes::ShPlacementPass::kLightingBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::HostAccess::None, {}},
+                        "object.lighting");
     Executor executor(context, kFramesInFlight);
     ImageRef cameraRef;
-    BufferRef stateRef, recordRef;
+    BufferRef stateRef, recordRef, lightingRef;
     auto build = [&] {
         GraphBuilder graph;
         cameraRef = graph.importImage("camera", {VK_FORMAT_R8G8B8A8_SRGB, kCameraWidth, kCameraHeight, 1, false}, sampledImport());
@@ -93,8 +96,10 @@ void passTimes(vk::Context& context, uint32_t latLongWidth) {
                                                   ball.width, ball.height, kBands, passes::ShProjectionPass::Pixels::Centred);
         const BufferRef smoothed = smoothing.add(graph, measured, stateRef, graph.createBuffer("live_sh", passes::ShSmoothingPass::kCoefficientBytes),
                                                  kBands, 4.0, true);
-        graph.markOutput(placement.add(graph, "object", smoothed, recordRef,
-                                       graph.createBuffer("object.lighting", passes::ShPlacementPass::kLightingBytes), kBands));
+        ImportDesc lightingImport;
+        lightingImport.bufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+        lightingRef = graph.importBuffer("object.lighting", passes::ShPlacementPass::kLightingBytes, lightingImport);
+        graph.markOutput(placement.add(graph, "object", smoothed, recordRef, lightingRef, kBands));
         return graph.take();
     };
     executor.setGraph(build());
@@ -106,6 +111,7 @@ void passTimes(vk::Context& context, uint32_t latLongWidth) {
         executor.bindImage(cameraRef.id, {camera.handle(), camera.view(), camera.info()});
         executor.bindBuffer(stateRef.id, state.handle());
         executor.bindBuffer(recordRef.id, record.handle());
+        executor.bindBuffer(lightingRef.id, lighting.handle());
         executor.submitFrame();
         for (FrameTiming& t : executor.takeTimings()) timings.push_back(std::move(t));
     }
