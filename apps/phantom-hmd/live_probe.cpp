@@ -1,5 +1,10 @@
 #include "apps/phantom-hmd/live_probe.h"
 
+#include "passes/readback.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -36,6 +41,14 @@ LiveProbe::LiveProbe(vk::Context& context, const SceneAssets& assets, uint32_t f
       state_(context, {passes::ShSmoothingPass::kStateBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::HostAccess::Upload, {}},
              "live_probe.state") {
     std::memset(state_.mapped(), 0, passes::ShSmoothingPass::kStateBytes);
+    if (assets.liveProbe->sunLight) {
+        const VkDeviceSize bytes = VkDeviceSize{assets.liveProbe->ball.width} * assets.liveProbe->ball.height * 16;
+        for (uint32_t i = 0; i < framesInFlight; ++i) {
+            readbacks_.emplace_back(context, vk::BufferInfo{bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}},
+                                    "live_probe.readback#" + std::to_string(i));
+        }
+        slotMeasured_.assign(framesInFlight, false);
+    }
     for (const SceneObject& object : assets.objects) {
         objectPlacements_.push_back(placementBuffer(context, object.live, "object." + object.name + ".live_share"));
     }
@@ -54,7 +67,17 @@ LiveLighting LiveProbe::add(GraphBuilder& graph, ImageRef camera, BufferRef came
         ++measurements_;
     }
     imports_.clear();
+    measuredInBuild_ = measure;
+    builtSun_ = sun_;
     const ImageRef latLong = unwrap_.add(graph, camera, cameraState, live.ball, measure);
+    if (!readbacks_.empty()) {
+        ImportDesc readback;
+        readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        readback.final = ExternalState{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
+        const BufferRef target = graph.importBuffer("live_probe.readback", readbacks_[0].size(), readback);
+        readbackId_ = target.id;
+        graph.markOutput(passes::addReadback(graph, "live_probe_readback", latLong, target));
+    }
     const BufferRef measured = projection_.add(graph, latLong, graph.createBuffer("live_sh_measured", passes::ShSmoothingPass::kCoefficientBytes),
                                                live.ball.width, live.ball.height, bands, passes::ShProjectionPass::Pixels::Centred);
     const BufferRef state = graph.importBuffer("live_sh_state", passes::ShSmoothingPass::kStateBytes, passes::ShSmoothingPass::stateImport());
@@ -76,8 +99,51 @@ LiveLighting LiveProbe::add(GraphBuilder& graph, ImageRef camera, BufferRef came
     return lighting;
 }
 
-void LiveProbe::bind(Executor& executor) const {
+void LiveProbe::prepare(Executor& executor, uint32_t slot) {
     for (const Import& import : imports_) executor.bindBuffer(import.id, import.buffer);
+    if (readbacks_.empty()) return;
+    const SceneLiveProbe& live = *assets_.liveProbe;
+    if (slotMeasured_[slot]) {
+        sh::Probe probe;
+        probe.source = "the live probe";
+        probe.width = live.ball.width;
+        probe.height = live.ball.height;
+        probe.latLongPixels = sh::LatLongPixels::Centred;
+        const auto* texels = static_cast<const float*>(readbacks_[slot].mapped());
+        probe.rgb.reserve(size_t{probe.width} * probe.height * 3);
+        for (size_t i = 0; i < size_t{probe.width} * probe.height; ++i) {
+            for (int c = 0; c < 3; ++c) probe.rgb.push_back(texels[4 * i + c]);
+        }
+        sun_ = sh::extractSun(probe, live.sunThreshold);
+        if (sun_) sun_->direction = glm::normalize(live.ball.worldFromProbe * sun_->direction);
+    }
+    slotMeasured_[slot] = measuredInBuild_;
+    executor.bindBuffer(readbackId_, readbacks_[slot].handle());
+}
+
+void LiveProbe::placeSun(std::vector<passes::GpuLight>& lights) const {
+    const std::optional<size_t> index = assets_.liveProbe->sunLight;
+    if (!index) return;
+    passes::GpuLight& light = lights.at(*index);
+    light = passes::GpuLight{};
+    light.cone.z = float(passes::LightType::Directional);
+    light.direction = glm::vec4(glm::vec3(builtSun_ ? -builtSun_->direction : glm::dvec3(0.0, 0.0, -1.0)), 0.0f);
+    if (builtSun_) light.color = glm::vec4(glm::vec3(builtSun_->irradiance), 0.0f);
+}
+
+std::string LiveProbe::summary() const {
+    std::string text = std::to_string(measurements_) + " measurements";
+    if (!readbacks_.empty()) {
+        char sun[160];
+        if (sun_) {
+            std::snprintf(sun, sizeof(sun), "; sun towards (%.4f, %.4f, %.4f), irradiance (%.4g, %.4g, %.4g)", sun_->direction.x,
+                          sun_->direction.y, sun_->direction.z, sun_->irradiance.x, sun_->irradiance.y, sun_->irradiance.z);
+        } else {
+            std::snprintf(sun, sizeof(sun), "; no sun found");
+        }
+        text += sun;
+    }
+    return text;
 }
 
 }  // namespace phantom::apps

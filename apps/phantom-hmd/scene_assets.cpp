@@ -169,6 +169,7 @@ SceneLiveProbe liveProbeFor(const scene::SceneDesc& scene, const scene::ProbeDes
     live.ball.height = static_cast<uint32_t>(m.height);
     live.every = static_cast<uint32_t>(m.every);
     live.timeConstantFrames = m.timeConstantFrames;
+    live.sunThreshold = m.sunThreshold;
     return live;
 }
 
@@ -208,6 +209,15 @@ void loadLighting(const scene::SceneDesc& scene, SceneAssets& assets) {
         light.trackedMarkerSize = l.trackedMarkerSize;
         light.castsShadows = l.castsShadows;
         assets.lights.push_back(light);
+    }
+    if (assets.liveProbe && assets.liveProbe->sunThreshold > 0) {
+        // The live probe's sun (docs/live-probe.md): dark until a measurement finds one.
+        SceneLight sun;
+        sun.name = "live_sun";
+        sun.unplaced = passes::GpuLight{};
+        sun.unplaced.cone.z = float(passes::LightType::Directional);
+        assets.liveProbe->sunLight = assets.lights.size();
+        assets.lights.push_back(sun);
     }
     for (const scene::FireDesc& f : scene.fires) {
         SceneFire fire;

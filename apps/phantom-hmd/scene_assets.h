@@ -72,6 +72,8 @@ struct SceneLiveProbe {
     passes::MirrorBall ball;
     uint32_t every = 1;               // frames between measurements
     double timeConstantFrames = 4.0;  // of the smoothing
+    double sunThreshold = 0.0;        // > 1: the probe's sun is extracted (sh::extractSun)
+    std::optional<size_t> sunLight;   // then: the directional light it becomes, in SceneAssets::lights
 };
 
 struct SceneAssets {

@@ -167,7 +167,7 @@ GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
 
     const ImageRef camera = camera_.add(graph);
     std::optional<LiveLighting> live;
-    if (liveProbe_ && environmentDrawsOnCamera()) live = liveProbe_->add(graph, camera, cameraStateRef_, state.viewFromWorld.has_value());
+    if (liveProbe_) live = liveProbe_->add(graph, camera, cameraStateRef_, state.viewFromWorld.has_value());
     ImageRef out;
     if (!lighting_ && !environmentDrawsOnCamera()) {
         out = addRealWorld(graph, camera, outputRef, true);
@@ -180,10 +180,16 @@ GraphDecl SceneFrame::buildGraph(const SceneFrameState& state) {
                                 false);
         }
         if (environmentDrawsOnCamera()) real = addEnvironment(graph, real, live);
-        out = lighting_ ? addVirtualLights(graph, state, real, outputRef) : encode_.add(graph, real, outputRef);
+        out = lighting_ ? addVirtualLights(graph, withLiveSun(state), real, outputRef) : encode_.add(graph, real, outputRef);
     }
     graph.markOutput(passes::addReadback(graph, "readback", out, readbackRef));
     return graph.take();
+}
+
+SceneFrameState SceneFrame::withLiveSun(const SceneFrameState& state) const {
+    SceneFrameState placed = state;
+    if (liveProbe_) liveProbe_->placeSun(placed.lights);
+    return placed;
 }
 
 bool SceneFrame::environmentDrawsOnCamera() const {
@@ -320,12 +326,13 @@ void SceneFrame::prepare(Executor& executor, uint32_t slot, const cv::Mat& bgr, 
     camera_.write(slot, bgr.data, bgr.step);
     camera_.bind(executor, slot);
     cameraStates_.bind(executor, slot);
+    if (liveProbe_) liveProbe_->prepare(executor, slot);
     if (lighting_) {
-        std::memcpy(lightBuffers_[slot].mapped(), state.lights.data(), state.lights.size() * sizeof(passes::GpuLight));
+        const SceneFrameState placed = withLiveSun(state);
+        std::memcpy(lightBuffers_[slot].mapped(), placed.lights.data(), placed.lights.size() * sizeof(passes::GpuLight));
         executor.bindBuffer(lightBufferId_, lightBuffers_[slot].handle());
     }
     for (const StaticImport& import : staticImports_) executor.bindBuffer(import.id, import.buffer);
-    if (liveProbe_) liveProbe_->bind(executor);
     outputs_.bind(executor, slot);
 }
 

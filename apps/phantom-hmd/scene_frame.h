@@ -67,8 +67,8 @@ public:
     // The slot's camera state as the GPU read it (valid once the slot's frame completed).
     passes::GpuCameraState cameraState(uint32_t slot) const { return cameraStates_.read(slot); }
     uint64_t cameraStateAllocations() const { return cameraStates_.allocations(); }
-    // How many frames measured the live probe (0 without one).
-    uint64_t liveProbeMeasurements() const { return liveProbe_ ? liveProbe_->measurements() : 0; }
+    // The live probe's measurements and sun, for the run's report (empty without one).
+    std::string liveProbeSummary() const { return liveProbe_ ? liveProbe_->summary() : std::string(); }
     const uint8_t* readback(uint32_t slot) const;  // sRGB RGBA8, valid once the slot's frame completed
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
@@ -107,6 +107,8 @@ private:
 
     GpuMesh upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel, const std::string& name,
                    const std::optional<scene::ShadowCaster>& caster) const;
+    // `state` with the live probe's sun light as the graph declared last saw it.
+    SceneFrameState withLiveSun(const SceneFrameState& state) const;
     // Whether receivers or SH-lit objects draw on the camera pixels, so they need a frame of their own.
     bool environmentDrawsOnCamera() const;
     graph::ImageRef addRealWorld(graph::GraphBuilder& graph, graph::ImageRef camera, graph::ImageRef target,

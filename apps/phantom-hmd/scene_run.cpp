@@ -384,6 +384,7 @@ int runScene(const SceneRunOptions& options) {
 
     const uint64_t tracked = trackingStats.count(track::TrackingStatus::Tracked);
     std::printf("graph recompiled %lu time(s) after the first frame's\n", static_cast<unsigned long>(recompiles > 0 ? recompiles - 1 : 0));
+    if (const std::string live = frame.liveProbeSummary(); !live.empty()) std::printf("live probe: %s\n", live.c_str());
     std::printf("frames %u: tracked %lu, held %lu, lost %lu; dropped by the capture thread %lu\n", rendered,
                 static_cast<unsigned long>(tracked), static_cast<unsigned long>(trackingStats.count(track::TrackingStatus::Held)),
                 static_cast<unsigned long>(trackingStats.count(track::TrackingStatus::Lost)),

@@ -401,6 +401,10 @@ ProbeDesc readProbe(Fields& f, bool placed) {
         ball.timeConstantFrames = m.within("time_constant_frames", 0.0, 10000.0, 4.0);
         ball.width = m.integer("width", 8, 1024, 128);
         ball.height = m.integer("height", 4, 512, 64);
+        ball.sunThreshold = m.within("sun_threshold", 0.0, kMaxIntensity, 0.0);
+        if (ball.sunThreshold > 0 && ball.sunThreshold <= 1) {
+            m.fail("sun_threshold", "must be 0 (no sun) or above 1 (times the median luminance), is " + readable(ball.sunThreshold));
+        }
         probe.mirrorBall = ball;
     });
     if (probe.mirrorBall) {

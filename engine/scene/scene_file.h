@@ -99,6 +99,8 @@ struct MirrorBallDesc {
     int every = 1;                    // frames between measurements
     double timeConstantFrames = 4.0;  // of the exponential smoothing (0: none)
     int width = 128, height = 64;     // the unwrapped lat-long probe
+    double sunThreshold = 0.0;        // > 1: texels this many times the median luminance are a sun,
+                                      // a directional light that casts shadows; 0: no sun
 };
 
 struct ProbeDesc {
