@@ -161,7 +161,7 @@ gtest_discover_tests(phantom_shadow_tests DISCOVERY_TIMEOUT 60)
 # tracking loss, an input that ends, and the errors for bad scenes and inputs.
 add_executable(phantom_hmd_scene_tests apps/hmd_scene_test.cpp)
 target_include_directories(phantom_hmd_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_hmd_scene_tests PRIVATE phantom_track GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(phantom_hmd_scene_tests PRIVATE phantom_track phantom_reference GTest::gtest_main nlohmann_json::nlohmann_json
   opencv_imgcodecs opencv_imgproc opencv_calib3d)
 target_compile_definitions(phantom_hmd_scene_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
   PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,6 +2,7 @@
 // traced table over the demo camera's marker) draws virtual content only where the true camera pose
 // projects it and leaves the real world untouched elsewhere; a lost track hides it; bad scenes and
 // inputs fail with messages that name them.
+#include "engine/reference/mirror_ball_reference.h"
 #include "engine/track/demo_camera.h"
 #include "engine/track/marker_map.h"
 #include "engine/track/synthetic_tag.h"
@@ -13,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -536,4 +538,79 @@ TEST(PhantomHmdScene, AMirrorBallProbeLightsTheBunnyFromTheCamera) {
     ASSERT_GT(ratios.size(), 2000u);  // the bunny covers many thousand pixels
     std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
     EXPECT_NEAR(ratios[ratios.size() / 2], 0.25, 0.01);
+}
+
+// The live probe's sun (docs/live-probe.md#the-sun) in a run: a mirror ball under a sky with a
+// hard sun, rendered by Embree ray casts at each demo frame's true pose and drawn into the demo
+// frames (8-bit, the sun clipped to white), tracked without smoothing; the run's sun, found on the
+// CPU from the GPU's unwrapped probe, points to the known sun in the world within 2 degrees.
+TEST(PhantomHmdScene, AMirrorBallsSunBecomesTheScenesSun) {
+    const fs::path dir = freshDirectory("scene-sun");
+    phantom::reference::ReferenceMirrorBall ball;
+    ball.centre = {0.2, 0.12, 0.06};
+    ball.radius = 0.05;
+    const phantom::track::Calibration k = phantom::track::demoCalibration({640, 480});
+    const auto viewAt = [&](uint64_t sequence) {
+        const phantom::track::Pose pose = phantom::track::demoTruePose(sequence);
+        phantom::reference::PinholeView view;
+        view.width = 640;
+        view.height = 480;
+        view.fx = k.cameraMatrix(0, 0), view.fy = k.cameraMatrix(1, 1), view.cx = k.cameraMatrix(0, 2), view.cy = k.cameraMatrix(1, 2);
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) view.cameraFromWorld[c][r] = pose.rotation(r, c);
+            view.cameraFromWorld[3][r] = pose.translation[r];
+        }
+        return view;
+    };
+    // The sun 50 degrees from the first frame's view of the ball, so its highlight is well inside.
+    const glm::dvec3 eye(glm::inverse(viewAt(0).cameraFromWorld)[3]);
+    const glm::dvec3 towardsEye = glm::normalize(eye - ball.centre);
+    const glm::dvec3 across = glm::normalize(glm::cross(towardsEye, glm::dvec3(0, 0, 1)));
+    const glm::dvec3 towardsSun = glm::normalize(std::cos(0.87) * towardsEye + std::sin(0.87) * across);
+    phantom::sh::Probe sky;
+    sky.width = 256;
+    sky.height = 128;
+    sky.latLongPixels = phantom::sh::LatLongPixels::Centred;
+    for (uint32_t y = 0; y < sky.height; ++y) {
+        for (uint32_t x = 0; x < sky.width; ++x) {
+            const glm::dvec3 d = phantom::sh::latLongDirection(x, y, sky.width, sky.height, sky.latLongPixels);
+            const double value = glm::dot(d, towardsSun) > std::cos(5.0 * std::numbers::pi / 180) ? 1e4 : 0.02 * (1.5 + d.y);
+            for (int c = 0; c < 3; ++c) sky.rgb.push_back(static_cast<float>(value));
+        }
+    }
+    constexpr int kFrames = 5;
+    fs::create_directories(dir / "frames");
+    for (int i = 0; i < kFrames; ++i) {
+        cv::Mat frame = demoFrame(static_cast<uint64_t>(i));
+        const std::vector<float> linear = phantom::reference::renderMirrorBall(viewAt(static_cast<uint64_t>(i)), ball, sky, 2);
+        for (int y = 0; y < 480; ++y) {
+            for (int x = 0; x < 640; ++x) {
+                const float* rgb = &linear[3 * (size_t(y) * 640 + size_t(x))];
+                if (rgb[0] <= 0) continue;  // not the ball
+                for (int c = 0; c < 3; ++c) {
+                    const double l = std::min(1.0, double(rgb[2 - c]));
+                    const double e = l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1 / 2.4) - 0.055;
+                    frame.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uint8_t>(e * 255.0 + 0.5);
+                }
+            }
+        }
+        cv::imwrite((dir / "frames" / cv::format("f_%02d.png", i)).string(), frame);
+    }
+    demoScene(dir, [&](json& scene) {
+        scene["probe"] = {{"mirror_ball", {{"radius", ball.radius}, {"sun_threshold", 20}}},
+                          {"position", {ball.centre.x, ball.centre.y, ball.centre.z}}};
+        // The pose unsmoothed: the demo camera moves, and the One-Euro filter's lag at these
+        // settings turns the reflected sun by about 3 degrees (twice the pose's angle).
+        scene["tracking"]["smoothing"] = {{"enabled", false}};
+    });
+    const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --input frames/f_%02d.png --frames " +
+                                                      std::to_string(kFrames), dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("tracked " + std::to_string(kFrames)), std::string::npos) << run.output;
+    const size_t at = run.output.find("sun towards (");
+    ASSERT_NE(at, std::string::npos) << run.output;
+    glm::dvec3 found;
+    ASSERT_EQ(std::sscanf(run.output.c_str() + at, "sun towards (%lf, %lf, %lf)", &found.x, &found.y, &found.z), 3) << run.output;
+    const double degrees = std::acos(std::clamp(glm::dot(glm::normalize(found), towardsSun), -1.0, 1.0)) * 180 / std::numbers::pi;
+    EXPECT_LT(degrees, 2.0) << "known sun (" << towardsSun.x << ", " << towardsSun.y << ", " << towardsSun.z << ")\n" << run.output;
 }
