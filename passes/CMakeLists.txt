@@ -16,6 +16,7 @@ add_library(phantom_passes STATIC
   mixed_reality_lighting.cpp
   phantom_depth.cpp
   plane_irradiance.cpp
+  probe_upload.cpp
   readback.cpp
   real_composite.cpp
   receiver_shadow.cpp

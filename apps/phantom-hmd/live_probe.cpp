@@ -1,11 +1,14 @@
 #include "apps/phantom-hmd/live_probe.h"
 
+#include "passes/probe_upload.h"
 #include "passes/readback.h"
 
 #include <glm/glm.hpp>
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace phantom::apps {
@@ -41,8 +44,15 @@ LiveProbe::LiveProbe(vk::Context& context, const SceneAssets& assets, uint32_t f
       state_(context, {passes::ShSmoothingPass::kStateBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::HostAccess::Upload, {}},
              "live_probe.state") {
     std::memset(state_.mapped(), 0, passes::ShSmoothingPass::kStateBytes);
+    const VkDeviceSize latLongBytes = VkDeviceSize{assets.liveProbe->width} * assets.liveProbe->height * 16;
+    if (!assets.liveProbe->ball) {
+        for (uint32_t i = 0; i < framesInFlight; ++i) {
+            staging_.emplace_back(context, vk::BufferInfo{latLongBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::HostAccess::Upload, {}},
+                                  "live_probe.staging#" + std::to_string(i));
+        }
+    }
     if (assets.liveProbe->sunLight) {
-        const VkDeviceSize bytes = VkDeviceSize{assets.liveProbe->ball.width} * assets.liveProbe->ball.height * 16;
+        const VkDeviceSize bytes = latLongBytes;
         for (uint32_t i = 0; i < framesInFlight; ++i) {
             readbacks_.emplace_back(context, vk::BufferInfo{bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Readback, {}},
                                     "live_probe.readback#" + std::to_string(i));
@@ -60,7 +70,29 @@ LiveProbe::LiveProbe(vk::Context& context, const SceneAssets& assets, uint32_t f
 LiveLighting LiveProbe::add(GraphBuilder& graph, ImageRef camera, BufferRef cameraState, bool poseKnown) {
     const SceneLiveProbe& live = *assets_.liveProbe;
     const auto bands = static_cast<uint32_t>(assets_.bands);
-    const bool measure = poseKnown && frame_ % live.every == 0;
+    const bool due = frame_ % live.every == 0;
+    bool measure = false;
+    pendingTexels_.clear();
+    if (live.ball) {
+        measure = due && poseKnown;
+    } else if (due) {
+        // The sequence's frame for this frame, while there is one; after its end the light stays.
+        const std::filesystem::path path = sequenceFrame(live.inputPattern, frame_);
+        if (std::filesystem::is_regular_file(path)) {
+            const sh::Probe probe = sh::loadProbe(path, live.inputOptions);
+            if (probe.width != live.width || probe.height != live.height || probe.latLongPixels != live.pixels) {
+                throw std::runtime_error("probe sequence frame '" + path.string() + "' is " + std::to_string(probe.width) + "x" +
+                                         std::to_string(probe.height) + " " + sh::latLongPixelsName(probe.latLongPixels) +
+                                         ", frame 0 is " + std::to_string(live.width) + "x" + std::to_string(live.height) + " " +
+                                         sh::latLongPixelsName(live.pixels));
+            }
+            pendingTexels_.resize(size_t{probe.width} * probe.height * 4, 1.0f);
+            for (size_t i = 0; i < size_t{probe.width} * probe.height; ++i) {
+                for (int c = 0; c < 3; ++c) pendingTexels_[4 * i + c] = probe.rgb[3 * i + c] * static_cast<float>(live.inputIntensity);
+            }
+            measure = true;
+        }
+    }
     ++frame_;
     if (measure) {
         projection_.probeChanged();
@@ -69,7 +101,14 @@ LiveLighting LiveProbe::add(GraphBuilder& graph, ImageRef camera, BufferRef came
     imports_.clear();
     measuredInBuild_ = measure;
     builtSun_ = sun_;
-    const ImageRef latLong = unwrap_.add(graph, camera, cameraState, live.ball, measure);
+    ImageRef latLong;
+    if (live.ball) {
+        latLong = unwrap_.add(graph, camera, cameraState, *live.ball, measure);
+    } else {
+        const BufferRef staging = passes::importProbeStaging(graph, live.width, live.height);
+        stagingId_ = staging.id;
+        latLong = passes::addProbeUpload(graph, staging, live.width, live.height, measure);
+    }
     if (!readbacks_.empty()) {
         ImportDesc readback;
         readback.bufferUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
@@ -78,8 +117,10 @@ LiveLighting LiveProbe::add(GraphBuilder& graph, ImageRef camera, BufferRef came
         readbackId_ = target.id;
         graph.markOutput(passes::addReadback(graph, "live_probe_readback", latLong, target));
     }
+    const auto pixels = live.pixels == sh::LatLongPixels::Centred ? passes::ShProjectionPass::Pixels::Centred
+                                                                 : passes::ShProjectionPass::Pixels::OpenExr;
     const BufferRef measured = projection_.add(graph, latLong, graph.createBuffer("live_sh_measured", passes::ShSmoothingPass::kCoefficientBytes),
-                                               live.ball.width, live.ball.height, bands, passes::ShProjectionPass::Pixels::Centred);
+                                               live.width, live.height, bands, pixels);
     const BufferRef state = graph.importBuffer("live_sh_state", passes::ShSmoothingPass::kStateBytes, passes::ShSmoothingPass::stateImport());
     imports_.push_back({state.id, state_.handle()});
     const BufferRef smoothed = smoothing_.add(graph, measured, state, graph.createBuffer("live_sh", passes::ShSmoothingPass::kCoefficientBytes),
@@ -101,21 +142,25 @@ LiveLighting LiveProbe::add(GraphBuilder& graph, ImageRef camera, BufferRef came
 
 void LiveProbe::prepare(Executor& executor, uint32_t slot) {
     for (const Import& import : imports_) executor.bindBuffer(import.id, import.buffer);
+    if (!staging_.empty()) {
+        if (!pendingTexels_.empty()) std::memcpy(staging_[slot].mapped(), pendingTexels_.data(), pendingTexels_.size() * sizeof(float));
+        executor.bindBuffer(stagingId_, staging_[slot].handle());
+    }
     if (readbacks_.empty()) return;
     const SceneLiveProbe& live = *assets_.liveProbe;
     if (slotMeasured_[slot]) {
         sh::Probe probe;
         probe.source = "the live probe";
-        probe.width = live.ball.width;
-        probe.height = live.ball.height;
-        probe.latLongPixels = sh::LatLongPixels::Centred;
+        probe.width = live.width;
+        probe.height = live.height;
+        probe.latLongPixels = live.pixels;
         const auto* texels = static_cast<const float*>(readbacks_[slot].mapped());
         probe.rgb.reserve(size_t{probe.width} * probe.height * 3);
         for (size_t i = 0; i < size_t{probe.width} * probe.height; ++i) {
             for (int c = 0; c < 3; ++c) probe.rgb.push_back(texels[4 * i + c]);
         }
         sun_ = sh::extractSun(probe, live.sunThreshold);
-        if (sun_) sun_->direction = glm::normalize(live.ball.worldFromProbe * sun_->direction);
+        if (sun_) sun_->direction = glm::normalize(live.worldFromProbe * sun_->direction);
     }
     slotMeasured_[slot] = measuredInBuild_;
     executor.bindBuffer(readbackId_, readbacks_[slot].handle());

@@ -3,6 +3,8 @@
 // on the async lane, smoothed in time, and each SH-lit object's and receiver's lighting blended
 // and turned into its frame on the GPU. The same passes are declared every frame, so the graph's
 // structure never changes; a frame that does not measure records no unwrap and no projection.
+// A lat-long sequence (probe.input) takes the unwrap's place: frame n's file is read on the CPU
+// when the graph is declared and uploaded by the frame's transfer lane.
 // With a sun threshold, each measured lat-long is also read back; once its frame slot comes round
 // again its sun is extracted on the CPU and becomes the scene's sun light from the next graph on.
 #pragma once
@@ -59,6 +61,10 @@ private:
     std::vector<vk::Buffer> objectPlacements_;    // per scene object (empty buffers for unlit ones)
     std::vector<vk::Buffer> receiverPlacements_;
     std::vector<Import> imports_;
+    // A lat-long sequence: the staging buffer per slot, the frame read for the graph declared last.
+    std::vector<vk::Buffer> staging_;
+    uint32_t stagingId_ = ~0u;
+    std::vector<float> pendingTexels_;  // rgba; empty: no new frame
     uint64_t frame_ = 0;
     uint64_t measurements_ = 0;
     // The sun: a read-back lat-long per slot, whether the slot's last frame measured, what was found.

@@ -156,20 +156,46 @@ std::optional<scene::ShadowCaster> casterFor(const scene::Mesh& mesh, const std:
     return caster;
 }
 
-SceneLiveProbe liveProbeFor(const scene::SceneDesc& scene, const scene::ProbeDesc& desc) {
-    const scene::MirrorBallDesc& m = *desc.mirrorBall;
+SceneLiveProbe liveProbeFor(const scene::SceneDesc& scene, const scene::ProbeDesc& desc, const std::string& field) {
     const glm::dmat4 worldFromProbe = scene.worldFromLocal(desc.pose);
     SceneLiveProbe live;
-    live.ball.centre = glm::dvec3(worldFromProbe[3]);
-    live.ball.radius = m.radius;
-    live.ball.worldFromProbe = rotationOf(worldFromProbe);
-    live.ball.exposure = m.exposure * desc.intensity;
-    live.ball.maxRimAngleDegrees = m.rimDegrees;
-    live.ball.width = static_cast<uint32_t>(m.width);
-    live.ball.height = static_cast<uint32_t>(m.height);
-    live.every = static_cast<uint32_t>(m.every);
-    live.timeConstantFrames = m.timeConstantFrames;
-    live.sunThreshold = m.sunThreshold;
+    live.position = glm::dvec3(worldFromProbe[3]);
+    live.worldFromProbe = rotationOf(worldFromProbe);
+    if (desc.mirrorBall) {
+        const scene::MirrorBallDesc& m = *desc.mirrorBall;
+        passes::MirrorBall ball;
+        ball.centre = live.position;
+        ball.radius = m.radius;
+        ball.worldFromProbe = live.worldFromProbe;
+        ball.exposure = m.exposure * desc.intensity;
+        ball.maxRimAngleDegrees = m.rimDegrees;
+        ball.width = static_cast<uint32_t>(m.width);
+        ball.height = static_cast<uint32_t>(m.height);
+        live.ball = ball;
+        live.width = ball.width;
+        live.height = ball.height;
+        live.every = static_cast<uint32_t>(m.every);
+        live.timeConstantFrames = m.timeConstantFrames;
+        live.sunThreshold = m.sunThreshold;
+        return live;
+    }
+    const scene::ProbeInputDesc& input = *desc.input;
+    live.inputPattern = input.pattern;
+    live.inputOptions.clampNonFinite = desc.clampNonFinite;
+    live.inputOptions.layout = sh::ProbeLayout::LatLong;
+    if (!desc.convention.empty()) live.inputOptions.latLongPixels = sh::parseLatLongPixels(desc.convention);
+    live.inputIntensity = desc.intensity;
+    live.every = static_cast<uint32_t>(input.every);
+    live.timeConstantFrames = input.timeConstantFrames;
+    // Frame 0 must be there: it fixes the sequence's size and convention.
+    const sh::Probe first = atField(scene, field + ".input.pattern", [&] {
+        const std::filesystem::path path = sequenceFrame(live.inputPattern, 0);
+        if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("frame 0, '" + path.string() + "', does not exist");
+        return sh::loadProbe(path, live.inputOptions);
+    });
+    live.width = first.width;
+    live.height = first.height;
+    live.pixels = first.latLongPixels;
     return live;
 }
 
@@ -185,7 +211,7 @@ void addLiveShares(const scene::SceneDesc& scene, const std::vector<sh::PlacedSh
     for (sh::PlacedSh& p : files) p.sh = truncated(p.sh, assets.bands);
     const SceneLiveProbe& live = *assets.liveProbe;
     auto shareAt = [&](const glm::dmat4& worldFromModel) {
-        return sh::liveShare(files, live.ball.centre, live.ball.worldFromProbe, worldFromModel, assets.bands);
+        return sh::liveShare(files, live.position, live.worldFromProbe, worldFromModel, assets.bands);
     };
     for (SceneObject& object : assets.objects) {
         if (!object.bake) continue;
@@ -259,6 +285,22 @@ std::vector<glm::vec4> lightingForGpu(const sh::ShRgb& lighting) {
     std::vector<glm::vec4> out;
     for (const glm::dvec3& c : lighting.coefficients) out.emplace_back(glm::vec3(c), 0.0f);
     return out;
+}
+
+std::filesystem::path sequenceFrame(const std::filesystem::path& pattern, uint64_t frame) {
+    const std::string text = pattern.string();
+    const size_t percent = text.find('%');
+    const size_t d = percent == std::string::npos ? std::string::npos : text.find('d', percent);
+    const std::string flags = d == std::string::npos ? "" : text.substr(percent + 1, d - percent - 1);
+    const bool digits = std::all_of(flags.begin(), flags.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (d == std::string::npos || !digits || flags.size() > 2 || (!flags.empty() && flags[0] != '0') ||
+        text.find('%', percent + 1) != std::string::npos) {
+        throw std::invalid_argument("'" + text + "' needs exactly one frame-number field, %d or %0Nd (e.g. probe_%04d.hdr)");
+    }
+    std::string number = std::to_string(frame);
+    const size_t width = flags.empty() ? 0 : static_cast<size_t>(std::stoi(flags));
+    if (number.size() < width) number.insert(0, width - number.size(), '0');
+    return text.substr(0, percent) + number + text.substr(d + 1);
 }
 
 SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
@@ -341,8 +383,8 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
     for (size_t i = 0; i < probeDescs.size(); ++i) {
         const scene::ProbeDesc& desc = probeDescs[i];
         const std::string field = scene.probe ? std::string("probe") : "probes[" + std::to_string(i) + "]";
-        if (desc.mirrorBall) {
-            assets.liveProbe = liveProbeFor(scene, desc);
+        if (desc.live()) {
+            assets.liveProbe = liveProbeFor(scene, desc, field);
             continue;
         }
         const sh::Probe probe = atField(scene, field + ".file", [&] {

@@ -10,6 +10,7 @@
 #include "engine/scene/scene_file.h"
 #include "engine/sh/live_placement.h"
 #include "engine/sh/probe.h"
+#include "engine/sh/probe_io.h"
 #include "engine/track/marker_map.h"
 #include "engine/track/tracker.h"
 #include "passes/fire_params.h"
@@ -67,9 +68,17 @@ struct SceneReceiver {
     std::optional<sh::LiveShare> live;
 };
 
-// A probe measured from the live camera (docs/live-probe.md).
+// A probe measured live (docs/live-probe.md): a mirror ball in the camera image, or a lat-long
+// sequence read frame by frame.
 struct SceneLiveProbe {
-    passes::MirrorBall ball;
+    std::optional<passes::MirrorBall> ball;
+    std::filesystem::path inputPattern;  // printf pattern of the sequence's files (no ball)
+    sh::ProbeLoadOptions inputOptions;   // how its files are read
+    double inputIntensity = 1.0;         // radiance scale of its files
+    sh::LatLongPixels pixels = sh::LatLongPixels::Centred;  // of the lat-long the projection reads
+    uint32_t width = 0, height = 0;      // of that lat-long
+    glm::dvec3 position{0.0};            // where it is taken (the ball's centre), world
+    glm::dmat3 worldFromProbe{1.0};
     uint32_t every = 1;               // frames between measurements
     double timeConstantFrames = 4.0;  // of the smoothing
     double sunThreshold = 0.0;        // > 1: the probe's sun is extracted (sh::extractSun)
@@ -100,6 +109,9 @@ struct SceneAssets {
 
 // Throws SceneError naming the field whose file failed to load or did not match.
 SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize);
+
+// File `frame` of a probe sequence: the printf pattern with the frame number.
+std::filesystem::path sequenceFrame(const std::filesystem::path& pattern, uint64_t frame);
 
 // A light record placed by parent-from-light: position at its origin, shining along its +z.
 passes::GpuLight placeLight(const passes::GpuLight& unplaced, const glm::dmat4& parentFromLight);

@@ -407,9 +407,21 @@ ProbeDesc readProbe(Fields& f, bool placed) {
         }
         probe.mirrorBall = ball;
     });
+    f.object("input", [&](Fields& in) {
+        ProbeInputDesc input;
+        const std::string pattern = in.string("pattern");
+        if (pattern.find('%') == std::string::npos) in.fail("pattern", "'" + pattern + "' has no frame number (printf, as %04d)");
+        input.pattern = in.resolve(pattern);
+        input.every = in.integer("every", 1, 1000, 1);
+        input.timeConstantFrames = in.within("time_constant_frames", 0.0, 10000.0, 4.0);
+        probe.input = input;
+    });
+    if (probe.mirrorBall && probe.input) f.fail("input", "give mirror_ball or input, not both");
     if (probe.mirrorBall) {
         if (f.has("file")) f.fail("file", "a mirror-ball probe is measured live: give mirror_ball or file, not both");
         if (!f.has("position")) f.fail("position", "a mirror-ball probe needs the ball's centre");
+    } else if (probe.input) {
+        if (f.has("file")) f.fail("file", "a probe sequence is read frame by frame: give input or file, not both");
     } else {
         probe.file = f.existingFile("file");
     }
@@ -559,10 +571,10 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
         }
     }
     if (!scene.receivers.empty() && !scene.hasProbe()) throw SceneError(file, "probe", "receivers need a probe: add one");
-    const auto live = [](const ProbeDesc& p) { return p.mirrorBall.has_value(); };
+    const auto live = [](const ProbeDesc& p) { return p.live(); };
     const size_t liveProbes = static_cast<size_t>((scene.probe && live(*scene.probe) ? 1 : 0) +
                                                   std::count_if(scene.probes.begin(), scene.probes.end(), live));
-    if (liveProbes > 1) throw SceneError(file, "probes", "at most one probe may be a mirror ball");
+    if (liveProbes > 1) throw SceneError(file, "probes", "at most one probe may be live (a mirror ball or an input)");
     if (liveProbes == 1 && scene.lighting.errorTarget) {
         throw SceneError(file, "lighting.error_target", "a live probe's light is not known at load: set lighting.bands instead");
     }

@@ -103,9 +103,19 @@ struct MirrorBallDesc {
                                       // a directional light that casts shadows; 0: no sun
 };
 
+// A probe from a lat-long sequence (a 360 camera's frames written to files): frame n of the run
+// reads the file the printf pattern gives for n, while there is one, every `every` frames.
+struct ProbeInputDesc {
+    std::filesystem::path pattern;    // resolved against the scene file's directory
+    int every = 1;
+    double timeConstantFrames = 4.0;
+};
+
 struct ProbeDesc {
     std::filesystem::path file;  // empty for a live probe
     std::optional<MirrorBallDesc> mirrorBall;
+    std::optional<ProbeInputDesc> input;
+    bool live() const { return mirrorBall || input; }
     Placement pose;  // world-from-probe rotation; the position is where it was taken (`probes` only)
     bool clampNonFinite = false;
     double intensity = 1.0;  // radiance scale (exposure of the probe against the camera)

@@ -614,3 +614,33 @@ TEST(PhantomHmdScene, AMirrorBallsSunBecomesTheScenesSun) {
     const double degrees = std::acos(std::clamp(glm::dot(glm::normalize(found), towardsSun), -1.0, 1.0)) * 180 / std::numbers::pi;
     EXPECT_LT(degrees, 2.0) << "known sun (" << towardsSun.x << ", " << towardsSun.y << ", " << towardsSun.z << ")\n" << run.output;
 }
+
+// probe.input (docs/live-probe.md): a lat-long sequence through the GPU projection and smoothing.
+// The Uffizi probe as a sequence of four files, in a run of six frames (the light stays after the
+// sequence ends), gives the same image as the demo scene's file probe, projected on the CPU at load.
+TEST(PhantomHmdScene, AConstantProbeSequenceLightsLikeTheProbeFile) {
+    std::map<std::string, cv::Mat> outputs;
+    for (const std::string kind : {"file", "sequence"}) {
+        const fs::path dir = freshDirectory("scene-probe-sequence");
+        demoScene(dir, [&](json& scene) {
+            if (kind == "file") return;
+            json& probe = scene["probe"];
+            probe.erase("file");
+            probe["input"] = {{"pattern", "sequence/uffizi_%02d.hdr"}, {"time_constant_frames", 2}};
+        });
+        fs::create_directories(dir / "sequence");
+        for (int i = 0; i < 4; ++i) {
+            fs::copy_file(kData / "hdr" / "probulator_uffizi.hdr", dir / "sequence" / cv::format("uffizi_%02d.hdr", i),
+                          fs::copy_options::overwrite_existing);
+        }
+        const auto run = runProgram(PHANTOM_HMD_PATH, "--device llvmpipe --validate --scene scene.json --frames 6", dir);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        if (kind == "sequence") {
+            EXPECT_NE(run.output.find("live probe: 4 measurements"), std::string::npos) << run.output;
+        }
+        outputs[kind] = readOutput(dir / "phantom-out" / "frame.png");
+    }
+    const cv::Mat everywhere(480, 640, CV_8UC1, cv::Scalar(255));
+    EXPECT_LE(largestDifference(outputs["file"], outputs["sequence"], everywhere), 1);
+    EXPECT_GT(cv::norm(outputs["file"], demoFrame(5), cv::NORM_INF), 10.0);  // the bunny is drawn at all
+}

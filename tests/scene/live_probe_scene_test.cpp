@@ -72,6 +72,23 @@ TEST(LiveProbeScene, BadMirrorBallsNameTheField) {
                 "probes", "at most one");
     expectError(sceneWith(R"("probe": {"mirror_ball": {"radius": 0.04}, "position": [0, 0, 0]})", R"({"error_target": 0.01})"),
                 "lighting.error_target", "lighting.bands");
+    expectError(sceneWith(R"("probe": {"mirror_ball": {"radius": 0.04, "sun_threshold": 0.5}, "position": [0, 0, 0]})"),
+                "probe.mirror_ball.sun_threshold", "above 1");
+}
+
+TEST(LiveProbeScene, AProbeSequenceIsAPatternBesideTheScene) {
+    const SceneDesc scene = parseScene(sceneWith(R"("probe": {"input": {"pattern": "probes/p_%04d.hdr", "every": 2}})"),
+                                       "/tmp/scenes/live.json");
+    ASSERT_TRUE(scene.probe && scene.probe->input);
+    EXPECT_TRUE(scene.probe->live());
+    EXPECT_EQ(scene.probe->input->pattern, std::filesystem::path("/tmp/scenes/probes/p_%04d.hdr"));
+    EXPECT_EQ(scene.probe->input->every, 2);
+    EXPECT_DOUBLE_EQ(scene.probe->input->timeConstantFrames, 4.0);
+    const std::string uffizi = "\"file\": \"" + (kData / "hdr" / "probulator_uffizi.hdr").string() + "\"";
+    expectError(sceneWith(R"("probe": {"input": {"pattern": "p.hdr"}})"), "probe.input.pattern", "frame number");
+    expectError(sceneWith(R"("probe": {"input": {"pattern": "p_%d.hdr"}, )" + uffizi + "}"), "probe.file", "not both");
+    expectError(sceneWith(R"("probe": {"input": {"pattern": "p_%d.hdr"}, "mirror_ball": {"radius": 1}, "position": [0, 0, 0]})"),
+                "probe.input", "not both");
 }
 
 }  // namespace
