@@ -60,6 +60,7 @@ add_executable(phantom-conformance
   phantom-conformance/case_phantom_quads.cpp
   phantom-conformance/case_phantom_shadow_on_object.cpp
   phantom-conformance/case_receiver_shadow.cpp
+  phantom-conformance/case_sh_placement.cpp
   phantom-conformance/case_sh_projection.cpp
   phantom-conformance/case_sh_vertex_lighting.cpp
   phantom-conformance/case_shadow_bad_geometry.cpp

@@ -22,6 +22,7 @@ std::vector<ConformanceCase> environmentLightingCases() {
         {"mirror_ball_unwrap_recovers_probe", runMirrorBallUnwrapRecoversProbe, false},
         {"live_probe_smoothing_step", runLiveProbeSmoothingStep, false},
         {"live_probe_sun_casts_shadow", runLiveProbeSunCastsShadow, false},
+        {"sh_placement_matches_cpu_blend", runShPlacementMatchesCpuBlend, false},
     };
 }
 

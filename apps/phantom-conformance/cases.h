@@ -25,6 +25,7 @@ CaseResult runShProjectionGpuMatchesCpu(vk::Context& context);
 CaseResult runMirrorBallUnwrapRecoversProbe(vk::Context& context);
 CaseResult runLiveProbeSmoothingStep(vk::Context& context);
 CaseResult runLiveProbeSunCastsShadow(vk::Context& context);
+CaseResult runShPlacementMatchesCpuBlend(vk::Context& context);
 
 CaseResult runShadowBoxPointLightZPass(vk::Context& context);
 CaseResult runShadowCameraInsideVolume(vk::Context& context);
