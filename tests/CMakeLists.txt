@@ -71,6 +71,7 @@ add_executable(phantom_sh_tests
   sh/latlong_convention_test.cpp
   sh/latlong_projection_test.cpp
   sh/lighting_order_test.cpp
+  sh/live_placement_test.cpp
   sh/probe_data_test.cpp
   sh/probe_blend_test.cpp
   sh/projection_test.cpp
@@ -140,7 +141,7 @@ target_compile_definitions(phantom_scene_tests PRIVATE PHANTOM_TEST_DATA="${CMAK
 gtest_discover_tests(phantom_scene_tests DISCOVERY_TIMEOUT 60)
 
 # Scene files: parsing, placements, and the errors that name the file and the field.
-add_executable(phantom_scene_file_tests scene/scene_file_test.cpp)
+add_executable(phantom_scene_file_tests scene/scene_file_test.cpp scene/live_probe_scene_test.cpp)
 target_link_libraries(phantom_scene_file_tests PRIVATE phantom_scene_file opencv_calib3d GTest::gtest_main)
 target_compile_definitions(phantom_scene_file_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_scene_file_tests DISCOVERY_TIMEOUT 60)
@@ -160,7 +161,7 @@ gtest_discover_tests(phantom_shadow_tests DISCOVERY_TIMEOUT 60)
 # tracking loss, an input that ends, and the errors for bad scenes and inputs.
 add_executable(phantom_hmd_scene_tests apps/hmd_scene_test.cpp)
 target_include_directories(phantom_hmd_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_hmd_scene_tests PRIVATE phantom_track GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(phantom_hmd_scene_tests PRIVATE phantom_track phantom_reference GTest::gtest_main nlohmann_json::nlohmann_json
   opencv_imgcodecs opencv_imgproc opencv_calib3d)
 target_compile_definitions(phantom_hmd_scene_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
   PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

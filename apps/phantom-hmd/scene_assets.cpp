@@ -7,6 +7,7 @@
 #include "engine/track/demo_camera.h"
 #include "engine/track/phantom_trace.h"
 #include "engine/track/tag_pose.h"
+#include "passes/sh_projection.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -32,6 +33,14 @@ auto atField(const scene::SceneDesc& scene, const std::string& field, F&& load) 
     } catch (const std::exception& e) {
         throw SceneError(scene.file, field, e.what());
     }
+}
+
+// The first `bands` bands of `sh`.
+sh::ShRgb truncated(const sh::ShRgb& sh, int bands) {
+    sh::ShRgb out = sh;
+    out.bands = bands;
+    out.coefficients.resize(sh::coefficientCount(bands));
+    return out;
 }
 
 // The rotation part of a rigid transform with uniform scale.
@@ -147,6 +156,74 @@ std::optional<scene::ShadowCaster> casterFor(const scene::Mesh& mesh, const std:
     return caster;
 }
 
+SceneLiveProbe liveProbeFor(const scene::SceneDesc& scene, const scene::ProbeDesc& desc, const std::string& field) {
+    const glm::dmat4 worldFromProbe = scene.worldFromLocal(desc.pose);
+    SceneLiveProbe live;
+    live.position = glm::dvec3(worldFromProbe[3]);
+    live.worldFromProbe = rotationOf(worldFromProbe);
+    if (desc.mirrorBall) {
+        const scene::MirrorBallDesc& m = *desc.mirrorBall;
+        passes::MirrorBall ball;
+        ball.centre = live.position;
+        ball.radius = m.radius;
+        ball.worldFromProbe = live.worldFromProbe;
+        ball.exposure = m.exposure * desc.intensity;
+        ball.maxRimAngleDegrees = m.rimDegrees;
+        ball.width = static_cast<uint32_t>(m.width);
+        ball.height = static_cast<uint32_t>(m.height);
+        live.ball = ball;
+        live.width = ball.width;
+        live.height = ball.height;
+        live.every = static_cast<uint32_t>(m.every);
+        live.timeConstantFrames = m.timeConstantFrames;
+        live.sunThreshold = m.sunThreshold;
+        return live;
+    }
+    const scene::ProbeInputDesc& input = *desc.input;
+    live.inputPattern = input.pattern;
+    live.inputOptions.clampNonFinite = desc.clampNonFinite;
+    live.inputOptions.layout = sh::ProbeLayout::LatLong;
+    if (!desc.convention.empty()) live.inputOptions.latLongPixels = sh::parseLatLongPixels(desc.convention);
+    live.inputIntensity = desc.intensity;
+    live.every = static_cast<uint32_t>(input.every);
+    live.timeConstantFrames = input.timeConstantFrames;
+    // Frame 0 must be there: it fixes the sequence's size and convention.
+    const sh::Probe first = atField(scene, field + ".input.pattern", [&] {
+        const std::filesystem::path path = sequenceFrame(live.inputPattern, 0);
+        if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("frame 0, '" + path.string() + "', does not exist");
+        return sh::loadProbe(path, live.inputOptions);
+    });
+    live.width = first.width;
+    live.height = first.height;
+    live.pixels = first.latLongPixels;
+    return live;
+}
+
+// Each SH-lit object's and receiver's share of the live probe at its position; what the file
+// probes give it is the rest (docs/live-probe.md).
+void addLiveShares(const scene::SceneDesc& scene, const std::vector<sh::PlacedSh>& fileProbes, SceneAssets& assets) {
+    if (assets.bands > static_cast<int>(passes::ShProjectionPass::kMaxBands)) {
+        throw SceneError(scene.file, "lighting.bands",
+                         std::to_string(assets.bands) + " bands: a live probe is projected on the GPU with at most " +
+                             std::to_string(passes::ShProjectionPass::kMaxBands) + " (set lighting.bands)");
+    }
+    std::vector<sh::PlacedSh> files = fileProbes;
+    for (sh::PlacedSh& p : files) p.sh = truncated(p.sh, assets.bands);
+    const SceneLiveProbe& live = *assets.liveProbe;
+    auto shareAt = [&](const glm::dmat4& worldFromModel) {
+        return sh::liveShare(files, live.position, live.worldFromProbe, worldFromModel, assets.bands);
+    };
+    for (SceneObject& object : assets.objects) {
+        if (!object.bake) continue;
+        object.live = shareAt(object.worldFromModel);
+        object.lighting = object.live->fixedShare;
+    }
+    for (SceneReceiver& receiver : assets.receivers) {
+        receiver.live = shareAt(assets.phantoms[receiver.phantom].worldFromModel);
+        receiver.lighting = receiver.live->fixedShare;
+    }
+}
+
 // Virtual lights, fires, compositing and shadows (docs/scene-format.md, docs/lights.md).
 void loadLighting(const scene::SceneDesc& scene, SceneAssets& assets) {
     for (const scene::LightDesc& l : scene.lights) {
@@ -158,6 +235,15 @@ void loadLighting(const scene::SceneDesc& scene, SceneAssets& assets) {
         light.trackedMarkerSize = l.trackedMarkerSize;
         light.castsShadows = l.castsShadows;
         assets.lights.push_back(light);
+    }
+    if (assets.liveProbe && assets.liveProbe->sunThreshold > 0) {
+        // The live probe's sun (docs/live-probe.md): dark until a measurement finds one.
+        SceneLight sun;
+        sun.name = "live_sun";
+        sun.unplaced = passes::GpuLight{};
+        sun.unplaced.cone.z = float(passes::LightType::Directional);
+        assets.liveProbe->sunLight = assets.lights.size();
+        assets.lights.push_back(sun);
     }
     for (const scene::FireDesc& f : scene.fires) {
         SceneFire fire;
@@ -199,6 +285,22 @@ std::vector<glm::vec4> lightingForGpu(const sh::ShRgb& lighting) {
     std::vector<glm::vec4> out;
     for (const glm::dvec3& c : lighting.coefficients) out.emplace_back(glm::vec3(c), 0.0f);
     return out;
+}
+
+std::filesystem::path sequenceFrame(const std::filesystem::path& pattern, uint64_t frame) {
+    const std::string text = pattern.string();
+    const size_t percent = text.find('%');
+    const size_t d = percent == std::string::npos ? std::string::npos : text.find('d', percent);
+    const std::string flags = d == std::string::npos ? "" : text.substr(percent + 1, d - percent - 1);
+    const bool digits = std::all_of(flags.begin(), flags.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (d == std::string::npos || !digits || flags.size() > 2 || (!flags.empty() && flags[0] != '0') ||
+        text.find('%', percent + 1) != std::string::npos) {
+        throw std::invalid_argument("'" + text + "' needs exactly one frame-number field, %d or %0Nd (e.g. probe_%04d.hdr)");
+    }
+    std::string number = std::to_string(frame);
+    const size_t width = flags.empty() ? 0 : static_cast<size_t>(std::stoi(flags));
+    if (number.size() < width) number.insert(0, width - number.size(), '0');
+    return text.substr(0, percent) + number + text.substr(d + 1);
 }
 
 SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
@@ -281,6 +383,10 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
     for (size_t i = 0; i < probeDescs.size(); ++i) {
         const scene::ProbeDesc& desc = probeDescs[i];
         const std::string field = scene.probe ? std::string("probe") : "probes[" + std::to_string(i) + "]";
+        if (desc.live()) {
+            assets.liveProbe = liveProbeFor(scene, desc, field);
+            continue;
+        }
         const sh::Probe probe = atField(scene, field + ".file", [&] {
             sh::ProbeLoadOptions options;
             options.clampNonFinite = desc.clampNonFinite;
@@ -293,16 +399,19 @@ SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize) {
         const glm::dmat4 worldFromProbe = scene.worldFromLocal(desc.pose);
         probes.push_back({glm::dvec3(worldFromProbe[3]), sh::rotate(lighting, rotationOf(worldFromProbe))});
     }
-    const bool probeLighting = !probes.empty();
+    const bool probeLighting = !probes.empty() || assets.liveProbe;
     assets.bakedBands = probeLighting ? bakedBands : 0;
     auto lightingAt = [&](const glm::dmat4& worldFromModel) {
         return sh::rotate(sh::blendProbes(probes, glm::dvec3(worldFromModel[3])), glm::transpose(rotationOf(worldFromModel)));
     };
-    for (SceneObject& object : assets.objects) {
-        if (object.bake) object.lighting = lightingAt(object.worldFromModel);
+    if (!probes.empty()) {
+        for (SceneObject& object : assets.objects) {
+            if (object.bake) object.lighting = lightingAt(object.worldFromModel);
+        }
+        for (SceneReceiver& receiver : assets.receivers) receiver.lighting = lightingAt(assets.phantoms[receiver.phantom].worldFromModel);
     }
-    for (SceneReceiver& receiver : assets.receivers) receiver.lighting = lightingAt(assets.phantoms[receiver.phantom].worldFromModel);
     assets.bands = probeLighting ? chooseBands(scene, assets) : 0;
+    if (assets.liveProbe) addLiveShares(scene, probes, assets);
     loadLighting(scene, assets);
     return assets;
 }

@@ -8,11 +8,14 @@
 #include "engine/scene/mesh.h"
 #include "engine/scene/shadow_caster.h"
 #include "engine/scene/scene_file.h"
+#include "engine/sh/live_placement.h"
 #include "engine/sh/probe.h"
+#include "engine/sh/probe_io.h"
 #include "engine/track/marker_map.h"
 #include "engine/track/tracker.h"
 #include "passes/fire_params.h"
 #include "passes/light_types.h"
+#include "passes/mirror_ball_unwrap.h"
 #include "passes/real_composite.h"
 #include "passes/shadow_volume_choice.h"
 
@@ -38,6 +41,7 @@ struct SceneObject {
     glm::dmat4 worldFromModel{1.0};
     glm::dvec3 albedo{0.8};
     sh::ShRgb lighting;  // the probe in the object's model frame, the frame its transfer was baked in
+    std::optional<sh::LiveShare> live;  // with a live probe: its share (lighting is then the file probes')
     std::optional<scene::ShadowCaster> caster;
 };
 
@@ -61,6 +65,24 @@ struct SceneReceiver {
     size_t phantom = 0;  // index into SceneAssets::phantoms
     bake::BakeFile bake;
     sh::ShRgb lighting;  // the probe in the phantom's model frame
+    std::optional<sh::LiveShare> live;
+};
+
+// A probe measured live (docs/live-probe.md): a mirror ball in the camera image, or a lat-long
+// sequence read frame by frame.
+struct SceneLiveProbe {
+    std::optional<passes::MirrorBall> ball;
+    std::filesystem::path inputPattern;  // printf pattern of the sequence's files (no ball)
+    sh::ProbeLoadOptions inputOptions;   // how its files are read
+    double inputIntensity = 1.0;         // radiance scale of its files
+    sh::LatLongPixels pixels = sh::LatLongPixels::Centred;  // of the lat-long the projection reads
+    uint32_t width = 0, height = 0;      // of that lat-long
+    glm::dvec3 position{0.0};            // where it is taken (the ball's centre), world
+    glm::dmat3 worldFromProbe{1.0};
+    uint32_t every = 1;               // frames between measurements
+    double timeConstantFrames = 4.0;  // of the smoothing
+    double sunThreshold = 0.0;        // > 1: the probe's sun is extracted (sh::extractSun)
+    std::optional<size_t> sunLight;   // then: the directional light it becomes, in SceneAssets::lights
 };
 
 struct SceneAssets {
@@ -72,6 +94,7 @@ struct SceneAssets {
     std::vector<ScenePhantom> phantoms;
     std::vector<SceneObject> objects;
     std::vector<SceneReceiver> receivers;
+    std::optional<SceneLiveProbe> liveProbe;
     std::vector<SceneLight> lights;
     std::vector<SceneFire> fires;
     passes::RealCompositeMode compositing;
@@ -86,6 +109,9 @@ struct SceneAssets {
 
 // Throws SceneError naming the field whose file failed to load or did not match.
 SceneAssets loadSceneAssets(const scene::SceneDesc& scene, cv::Size frameSize);
+
+// File `frame` of a probe sequence: the printf pattern with the frame number.
+std::filesystem::path sequenceFrame(const std::filesystem::path& pattern, uint64_t frame);
 
 // A light record placed by parent-from-light: position at its origin, shining along its +z.
 passes::GpuLight placeLight(const passes::GpuLight& unplaced, const glm::dmat4& parentFromLight);

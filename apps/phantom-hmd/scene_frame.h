@@ -13,6 +13,7 @@
 // calibrated extrinsics, each with the projection of its own intrinsics.
 #pragma once
 
+#include "apps/phantom-hmd/live_probe.h"
 #include "apps/phantom-hmd/output_slots.h"
 #include "apps/phantom-hmd/scene_assets.h"
 #include "engine/graph/execute.h"
@@ -74,6 +75,8 @@ public:
     // The slot's camera state as the GPU read it (valid once the slot's frame completed).
     passes::GpuCameraState cameraState(uint32_t slot) const { return cameraStates_.read(slot); }
     uint64_t cameraStateAllocations() const { return cameraStates_.allocations(); }
+    // The live probe's measurements and sun, for the run's report (empty without one).
+    std::string liveProbeSummary() const { return liveProbe_ ? liveProbe_->summary() : std::string(); }
     // sRGB RGBA8, view after view; valid once the slot's frame completed.
     const uint8_t* readback(uint32_t slot) const;
     uint32_t width() const { return width_; }
@@ -114,11 +117,13 @@ private:
 
     GpuMesh upload(const scene::Mesh& mesh, const glm::dmat4& worldFromModel, const std::string& name,
                    const std::optional<scene::ShadowCaster>& caster) const;
+    // `state` with the live probe's sun light as the graph declared last saw it.
+    SceneFrameState withLiveSun(const SceneFrameState& state) const;
     // Whether receivers or SH-lit objects draw on the camera pixels, so they need a frame of their own.
     bool environmentDrawsOnCamera() const;
     graph::ImageRef addRealWorld(graph::GraphBuilder& graph, graph::ImageRef camera, graph::ImageRef target,
                                     bool intoOutput);
-    graph::ImageRef addEnvironment(graph::GraphBuilder& graph, graph::ImageRef frame);
+    graph::ImageRef addEnvironment(graph::GraphBuilder& graph, graph::ImageRef frame, const std::optional<LiveLighting>& live);
     graph::ImageRef addVirtualLights(graph::GraphBuilder& graph, const SceneFrameState& state, graph::ImageRef camera,
                                         graph::ImageRef output);
     passes::LitMesh litMesh(graph::GraphBuilder& graph, const std::string& name, const GpuMesh& mesh, const glm::vec3& color);
@@ -146,6 +151,7 @@ private:
     passes::ShVertexLightingPass shLighting_;
     // Virtual lights and fire, in lit scenes only.
     const SceneAssets& assets_;
+    std::unique_ptr<LiveProbe> liveProbe_;  // scenes with a mirror-ball probe only
     std::unique_ptr<passes::MixedRealityLighting> lighting_;
     std::unique_ptr<passes::FireParticlesPass> fireParticles_;
     std::unique_ptr<passes::FireGroupsPass> fireGroups_;

@@ -90,8 +90,32 @@ struct PhantomDesc {
     Placement pose;
 };
 
+// A probe from the live camera (docs/live-probe.md): a mirror ball whose centre is the probe's
+// position, unwrapped from the camera image every `every` frames and smoothed in time.
+struct MirrorBallDesc {
+    double radius = 0.0;              // metres
+    double exposure = 1.0;            // radiance = decoded camera value x exposure
+    double rimDegrees = 80.0;         // the rim beyond this angle from the view is not read
+    int every = 1;                    // frames between measurements
+    double timeConstantFrames = 4.0;  // of the exponential smoothing (0: none)
+    int width = 128, height = 64;     // the unwrapped lat-long probe
+    double sunThreshold = 0.0;        // > 1: texels this many times the median luminance are a sun,
+                                      // a directional light that casts shadows; 0: no sun
+};
+
+// A probe from a lat-long sequence (a 360 camera's frames written to files): frame n of the run
+// reads the file the printf pattern gives for n, while there is one, every `every` frames.
+struct ProbeInputDesc {
+    std::filesystem::path pattern;    // resolved against the scene file's directory
+    int every = 1;
+    double timeConstantFrames = 4.0;
+};
+
 struct ProbeDesc {
-    std::filesystem::path file;
+    std::filesystem::path file;  // empty for a live probe
+    std::optional<MirrorBallDesc> mirrorBall;
+    std::optional<ProbeInputDesc> input;
+    bool live() const { return mirrorBall || input; }
     Placement pose;  // world-from-probe rotation; the position is where it was taken (`probes` only)
     bool clampNonFinite = false;
     double intensity = 1.0;  // radiance scale (exposure of the probe against the camera)
