@@ -67,9 +67,10 @@ if(NOT PHANTOM_CORE_ONLY)
     reference/fire_reference.cpp
     reference/irradiance_reference.cpp
     reference/light_reference.cpp
+    reference/path_tracer.cpp
     reference/shadow_reference.cpp
     reference/transfer_reference.cpp)
-  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene phantom_lighting PRIVATE phantom_bake embree)
+  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene phantom_lighting phantom_track PRIVATE phantom_bake embree opencv_calib3d)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)
