@@ -68,6 +68,7 @@ if(NOT PHANTOM_CORE_ONLY)
     reference/irradiance_reference.cpp
     reference/light_reference.cpp
     reference/path_tracer.cpp
+    reference/probe_sampler.cpp
     reference/shadow_reference.cpp
     reference/transfer_reference.cpp)
   target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene phantom_lighting phantom_track PRIVATE phantom_bake embree opencv_calib3d)
@@ -124,4 +125,5 @@ if(NOT PHANTOM_CORE_ONLY)
   # Scene files (JSON): camera, input, markers, phantoms, probe, virtual objects, receivers.
   add_library(phantom_scene_file STATIC scene/scene_file.cpp)
   target_link_libraries(phantom_scene_file PUBLIC phantom_track glm::glm PRIVATE nlohmann_json::nlohmann_json)
+
 endif()

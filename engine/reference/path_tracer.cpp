@@ -3,6 +3,7 @@
 #include "engine/bake/hemisphere_samples.h"
 #include "engine/bake/ray_scene.h"
 #include "engine/reference/light_reference.h"
+#include "engine/reference/probe_sampler.h"
 
 #include <glm/glm.hpp>
 #include <opencv2/calib3d.hpp>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -97,6 +99,10 @@ class Tracer {
 public:
     Tracer(const TraceScene& scene, const TraceSettings& settings) : scene_(scene), settings_(settings), rays_(meshes(scene)) {
         offset_ = 1e-4 * rays_.sceneScale();
+        if (scene.environment.probe && settings.importanceSampleProbe) {
+            sampler_.emplace(*scene.environment.probe);
+            if (sampler_->empty()) sampler_.reset();
+        }
     }
 
     uint32_t firstSurface(const glm::dvec3& origin, const glm::dvec3& direction) const {
@@ -104,15 +110,18 @@ public:
         return hit ? hit->mesh : ~0u;
     }
 
-    // One path's radiance along a primary ray.
+    // One path's radiance along a primary ray. The path has at most maxBounces + 1 surface
+    // vertices; the last one's continuation only looks for the environment.
     glm::dvec3 radiance(glm::dvec3 origin, glm::dvec3 direction, bake::Generator& rng) const {
         glm::dvec3 sum(0.0), throughput(1.0);
-        for (uint32_t bounce = 0;; ++bounce) {
+        double continuationPdf = 0;  // of the cosine-sampled direction; 0 for the camera ray
+        for (uint32_t vertex = 0;; ++vertex) {
             const auto hit = rays_.intersect(glm::vec3(origin), glm::vec3(direction), 0.0f);
             if (!hit) {
-                sum += throughput * environmentRadiance(scene_.environment, direction);
+                sum += throughput * environmentRadiance(scene_.environment, direction) * continuationWeight(continuationPdf, direction);
                 break;
             }
+            if (vertex > settings_.maxBounces) break;
             const TraceSurface& surface = scene_.surfaces[hit->mesh];
             const uint32_t* corner = &surface.mesh->indices[3 * size_t{hit->triangle}];
             const glm::dvec3 p0 = surface.mesh->positions[corner[0]], p1 = surface.mesh->positions[corner[1]],
@@ -127,12 +136,13 @@ public:
             if (glm::dot(normal, direction) > 0) normal = -normal;
             const glm::dvec3 albedo = albedoAt(surface, point);
             const glm::dvec3 start = point + offset_ * normal;
-            sum += throughput * (surface.emission + albedo / kPi * directLight(start, point, normal));
-            if (bounce == settings_.maxBounces) break;
+            sum += throughput * (surface.emission + albedo / kPi * directLight(start, point, normal) +
+                                 albedo * sampledEnvironment(start, normal, rng));
             throughput *= albedo;
             if (throughput.x <= 0 && throughput.y <= 0 && throughput.z <= 0) break;
             origin = start;
             direction = cosineDirection(normal, rng);
+            continuationPdf = std::max(0.0, glm::dot(normal, direction)) / kPi;
         }
         return sum;
     }
@@ -157,10 +167,34 @@ private:
         return irradiance;
     }
 
+    // Multiple importance sampling of the probe (Veach's balance heuristic): each of the two ways a
+    // direction can be drawn (the cosine continuation, the probe's own sampler) is weighted by its
+    // share of the summed densities, so that together they count every direction once.
+    double continuationWeight(double cosinePdf, const glm::dvec3& direction) const {
+        if (cosinePdf <= 0 || !sampler_) return 1.0;
+        const double probePdf = sampler_->pdf(glm::normalize(scene_.environment.probeFromWorld * direction));
+        return cosinePdf / (cosinePdf + probePdf);
+    }
+
+    // The probe's radiance reflected at a point by one direction drawn from the probe's sampler,
+    // over pi (the caller multiplies by the albedo).
+    glm::dvec3 sampledEnvironment(const glm::dvec3& start, const glm::dvec3& normal, bake::Generator& rng) const {
+        if (!sampler_) return glm::dvec3(0.0);
+        const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+        const ProbeSample s = sampler_->sample(u1, u2, u3);
+        const glm::dvec3 direction = glm::normalize(glm::transpose(scene_.environment.probeFromWorld) * s.direction);
+        const double cosine = glm::dot(normal, direction);
+        if (cosine <= 0 || !(s.pdf > 0)) return glm::dvec3(0.0);
+        if (rays_.occluded(glm::vec3(start), glm::vec3(direction), 0.0f, std::numeric_limits<float>::infinity())) return glm::dvec3(0.0);
+        const double cosinePdf = cosine / kPi;
+        return scene_.environment.intensity * s.radiance * cosinePdf / (s.pdf + cosinePdf);
+    }
+
     const TraceScene& scene_;
     const TraceSettings& settings_;
     bake::RayScene rays_;
     double offset_ = 0;
+    std::optional<ProbeSampler> sampler_;
 };
 
 // The camera rays of one pixel's sample points (pixel coordinates), world space.
@@ -189,23 +223,8 @@ void cameraRays(const TraceCamera& camera, const std::vector<cv::Point2d>& pixel
 glm::dvec3 environmentRadiance(const TraceEnvironment& environment, const glm::dvec3& direction) {
     const sh::Probe* probe = environment.probe;
     if (!probe) return environment.constant;
-    const glm::dvec3 d = glm::normalize(environment.probeFromWorld * direction);
-    // The inverse of latLongDirection (conventions.h), to the nearest pixel centre: the probe is
-    // the piecewise-constant function its SH projection integrates.
-    const double longitude = std::atan2(d.x, d.z), latitude = std::asin(std::clamp(d.y, -1.0, 1.0));
-    const uint32_t w = probe->width, h = probe->height;
-    long x = 0, y = 0;
-    if (probe->latLongPixels == sh::LatLongPixels::Centred) {
-        x = std::lround((kPi - longitude) * w / (2 * kPi) - 0.5);
-        y = std::lround((kPi / 2 - latitude) * h / kPi - 0.5);
-        x = (x % long(w) + long(w)) % long(w);
-    } else {
-        x = std::lround((kPi - longitude) * (w - 1) / (2 * kPi));
-        y = std::lround((kPi / 2 - latitude) * (h - 1) / kPi);
-    }
-    x = std::clamp(x, 0L, long(w) - 1);
-    y = std::clamp(y, 0L, long(h) - 1);
-    return environment.intensity * glm::dvec3(probe->pixel(uint32_t(x), uint32_t(y)));
+    const size_t pixel = nearestLatLongPixel(*probe, glm::normalize(environment.probeFromWorld * direction));
+    return environment.intensity * glm::dvec3(probe->rgb[3 * pixel], probe->rgb[3 * pixel + 1], probe->rgb[3 * pixel + 2]);
 }
 
 glm::dmat4 cameraLookingAt(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up) {

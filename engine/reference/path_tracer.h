@@ -7,10 +7,13 @@
 // directly (next-event estimation with an exact shadow ray; lighting::GpuLight's formulas, the
 // same definitions as the passes and referenceIrradiance), the surface's own emission is added,
 // and the path continues in a cosine-distributed direction, its throughput multiplied by the
-// albedo, for at most `maxBounces` bounces. The environment is cosine-sampled, not importance
-// sampled: a path that leaves the scene picks up the probe's radiance in its direction. That is
-// unbiased for any probe, but noisy for small bright suns, which is why the truth's noise is
-// measured and reported (phantom-trace truth).
+// albedo, for at most `maxBounces` bounces; the last vertex's continuation only looks for the
+// environment, so that every vertex gathers the lights and the probe alike. The probe is importance
+// sampled (probe_sampler.h: a direction drawn in proportion to radiance times solid angle, with a
+// shadow ray) and met by the cosine continuations, the two combined by multiple importance sampling
+// (balance heuristic), which tames small bright suns; a constant environment is met by the
+// continuations alone, which is exact for it. The truth's remaining noise is measured and reported
+// (phantom-trace truth).
 //
 // Deterministic: pixel i's generator is seeded by (seed, i), so an image is a function of the
 // scene, the camera and the seed alone, whatever the thread count.
@@ -84,6 +87,7 @@ struct TraceSettings {
     uint32_t maxBounces = 4;  // diffuse bounces after the first hit (0: direct light only)
     uint64_t seed = 1;
     unsigned threads = 0;     // 0: the hardware's
+    bool importanceSampleProbe = true;  // false: the probe is met by cosine-sampled paths alone
 };
 
 struct TraceImage {

@@ -1,7 +1,7 @@
 // The ground-truth path tracer (engine/reference/path_tracer.h) against closed forms. Where the
 // estimator has variance, the tolerance is five standard deviations of the pixel's mean over its
-// samples (the standard deviation from the closed form itself); where every path carries the exact
-// answer (cosine sampling under a uniform sky, emitting walls), it is float rounding.
+// samples (the standard deviation bounded from the closed form itself); where every path carries the
+// exact answer (cosine sampling under a uniform sky, emitting walls), it is float rounding.
 #include "engine/reference/path_tracer.h"
 
 #include "engine/scene/shapes.h"
@@ -63,8 +63,11 @@ TEST(PathTracer, DiffusePlaneUnderAUniformWhiteSkyHasTheAlbedosRadiance) {
 }
 
 // A sky bright only within 45 degrees of the zenith (the first quarter of a centred lat-long map's
-// rows) gives a plane the irradiance pi L sin^2(45 deg), radiance a L / 2. Each cosine-sampled path
-// sees the cap or not (probability 1/2), so one path's standard deviation is a L / 2.
+// rows) gives a plane the irradiance pi L sin^2(45 deg), radiance a L / 2. With cosine sampling
+// alone each path sees the cap or not (probability 1/2): one path's standard deviation is a L / 2.
+// With the probe importance sampled as well, a path's two estimates (the probe's sample and the
+// continuation, each weighted by the balance heuristic) each lie in [0, a L]: its standard
+// deviation is at most a L.
 TEST(PathTracer, PlaneUnderAPolarCapProbeMatchesTheCapsIrradiance) {
     const scene::Mesh floor = scene::floorMesh(100.0f);
     sh::Probe probe = constantProbe(32, 16, 0.0f);
@@ -75,15 +78,59 @@ TEST(PathTracer, PlaneUnderAPolarCapProbeMatchesTheCapsIrradiance) {
     scene.surfaces = {{&floor, glm::dvec3(albedo), {}, glm::dvec3(0.0)}};
     scene.environment.probe = &probe;
     const uint32_t samples = 32;
-    const TraceImage image = tracePaths(scene, cameraAt({0, 1, 0}, {0.3, 0, 0.2}, {0, 0, 1}), {samples, 1, 7, 2});
-    const double expected = albedo * 2.0 * 0.5, sigma = albedo * 2.0 * 0.5;
-    double mean = 0;
-    for (size_t i = 0; i < image.radiance.size(); ++i) {
-        EXPECT_NEAR(image.radiance[i].x, expected, 5 * sigma / std::sqrt(samples)) << i;
-        mean += image.radiance[i].x;
+    const double expected = albedo * 2.0 * 0.5;
+    for (const bool importance : {false, true}) {
+        const TraceImage image = tracePaths(scene, cameraAt({0, 1, 0}, {0.3, 0, 0.2}, {0, 0, 1}), {samples, 1, 7, 2, importance});
+        const double sigma = importance ? albedo * 2.0 : albedo * 2.0 * 0.5;
+        double mean = 0;
+        for (size_t i = 0; i < image.radiance.size(); ++i) {
+            EXPECT_NEAR(image.radiance[i].x, expected, 5 * sigma / std::sqrt(samples)) << i << (importance ? " importance" : " cosine");
+            mean += image.radiance[i].x;
+        }
+        mean /= double(image.radiance.size());
+        EXPECT_NEAR(mean, expected, 5 * sigma / std::sqrt(double(samples) * double(image.radiance.size())));
     }
-    mean /= double(image.radiance.size());
-    EXPECT_NEAR(mean, expected, 5 * sigma / std::sqrt(double(samples) * double(image.radiance.size())));
+}
+
+// A sun: one bright pixel of a black probe, whose cell spans longitudes [w, e] and latitudes with
+// sines [s0, s1] above the horizon, gives a plane facing the zenith (+y) the irradiance
+// L (e - w) (s1^2 - s0^2) / 2 (the integral of cos = sin(latitude) over the cell). Each path's
+// estimate lies in [0, 2 a E / pi] whatever the sampling, so the image mean's tolerance follows from
+// that range. The probe's importance sampling must also make the image far less noisy than the
+// cosine continuations alone (measured between two seeds).
+TEST(PathTracer, PlaneUnderASunPixelMatchesItsIrradianceAndImportanceSamplingTamesIt) {
+    const scene::Mesh floor = scene::floorMesh(100.0f);
+    sh::Probe probe = constantProbe(32, 16, 0.0f);
+    probe.latLongPixels = sh::LatLongPixels::Centred;
+    const uint32_t sunX = 5, sunY = 3;
+    const float sun = 3000.0f;
+    for (int c = 0; c < 3; ++c) probe.rgb[3 * (sunY * 32 + sunX) + c] = sun;
+    const double s0 = std::sin(kPi / 2 - kPi * (sunY + 1) / 16), s1 = std::sin(kPi / 2 - kPi * sunY / 16);
+    const double irradiance = sun * (2 * kPi / 32) * (s1 * s1 - s0 * s0) / 2;
+    TraceScene scene;
+    const double albedo = 0.5, expected = albedo * irradiance / kPi;
+    scene.surfaces = {{&floor, glm::dvec3(albedo), {}, glm::dvec3(0.0)}};
+    scene.environment.probe = &probe;
+    const TraceCamera camera = cameraAt({0, 1, 0}, {0.3, 0, 0.2}, {0, 0, 1});
+    const uint32_t samples = 16;
+    const auto rmsBetweenSeeds = [&](bool importance, double* mean) {
+        const TraceImage a = tracePaths(scene, camera, {samples, 0, 1, 2, importance});
+        const TraceImage b = tracePaths(scene, camera, {samples, 0, 2, 2, importance});
+        double squared = 0;
+        *mean = 0;
+        for (size_t i = 0; i < a.radiance.size(); ++i) {
+            squared += std::pow(a.radiance[i].x - b.radiance[i].x, 2);
+            *mean += a.radiance[i].x;
+        }
+        *mean /= double(a.radiance.size());
+        return std::sqrt(squared / double(a.radiance.size()) / 2);
+    };
+    double importanceMean = 0, cosineMean = 0;
+    const double importanceRms = rmsBetweenSeeds(true, &importanceMean);
+    const double cosineRms = rmsBetweenSeeds(false, &cosineMean);
+    const double sigma = 2 * expected;  // half the range [0, 4 E a / pi] of one path's sum of two estimates
+    EXPECT_NEAR(importanceMean, expected, 5 * sigma / std::sqrt(double(samples) * 64 * 48));
+    EXPECT_LT(importanceRms, cosineRms / 4) << "importance " << importanceRms << ", cosine " << cosineRms;
 }
 
 // A point light of intensity I at height h over a plane: radiance a / pi I cos / r^2 = a I h / (pi r^3).
@@ -142,7 +189,7 @@ TEST(PathTracer, SphereUnderAConstantProbeHasTheAlbedosRadianceAndTheBackgroundT
     scene.surfaces = {{&sphere, glm::dvec3(0.7), {}, glm::dvec3(0.0)}};
     scene.environment.probe = &probe;
     scene.environment.intensity = 2.0;
-    const TraceImage image = tracePaths(scene, cameraAt({0.3, 0.4, 2.0}, {0, 0, 0}, {0, 1, 0}), {8, 3, 5, 2});
+    const TraceImage image = tracePaths(scene, cameraAt({0.3, 0.4, 2.0}, {0, 0, 0}, {0, 1, 0}), {8, 3, 5, 2, false});
     size_t onSphere = 0, offSphere = 0;
     for (uint32_t y = 0; y < image.height; ++y) {
         for (uint32_t x = 0; x < image.width; ++x) {
