@@ -255,3 +255,12 @@ target_link_libraries(phantom_truth_tests PRIVATE phantom_reference phantom_scen
 target_compile_definitions(phantom_truth_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_truth_tests DISCOVERY_TIMEOUT 60)
 
+# phantom-trace truth end to end at small sizes: the captured video, the truth and their agreement.
+add_executable(phantom_truth_command_tests truth/truth_command_test.cpp)
+target_include_directories(phantom_truth_command_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_truth_command_tests PRIVATE phantom_truth phantom_track GTest::gtest_main nlohmann_json::nlohmann_json
+  opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(phantom_truth_command_tests PRIVATE PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_truth_command_tests phantom-trace)
+gtest_discover_tests(phantom_truth_command_tests DISCOVERY_TIMEOUT 60)

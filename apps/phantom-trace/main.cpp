@@ -3,9 +3,11 @@
 //   calibrate  a camera from chessboard photos, into OpenCV's YAML/XML format; with --stereo a
 //              camera pair from left/right pairs, into OpenCV's stereo format (M1 D1 M2 D2 R T)
 //   phantom    a phantom mesh traced as a polygon on the marker's plane
+//   truth      the captured video and the ground truth of a scene's synthetic real world
 #include "apps/common/cli.h"
 #include "apps/phantom-trace/polygon_window.h"
 #include "apps/phantom-trace/trace_cli.h"
+#include "apps/phantom-trace/truth_command.h"
 #include "engine/track/calibration.h"
 #include "engine/track/phantom_trace.h"
 #include "engine/track/stereo_chessboard.h"
@@ -76,7 +78,7 @@ int calibrateStereo(const std::vector<std::string>& left, const std::vector<std:
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"phantom-trace: AprilTag detection and pose, camera calibration, phantoms traced on a marker plane.",
+    CLI::App app{"phantom-trace: AprilTag detection and pose, camera calibration, phantoms traced on a marker plane, ground truth.",
                  "phantom-trace"};
     apps::TraceCli cli;
     apps::addTraceCli(app, cli);
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
     CLI::App *detect = cli.detect, *calibrate = cli.calibrate;
 
     return apps::runMain(app, argc, argv, [&]() -> int {
+        if (cli.truth->parsed()) return apps::runTruth(cli.truthOptions);
         if (calibrate->parsed()) {
             const auto x = board.find('x');
             track::ChessboardSpec spec{std::stoi(board.substr(0, x)), std::stoi(board.substr(x + 1)), square};

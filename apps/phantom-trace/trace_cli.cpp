@@ -63,6 +63,23 @@ void addTraceCli(CLI::App& app, TraceCli& cli) {
     trace->add_option("--out", cli.out, "the mesh (.obj)")->required();
     addCameraOptions(*trace, cli.camera);
     addDetectorOptions(*trace, cli.detector);
+
+    TruthOptions& t = cli.truthOptions;
+    CLI::App* truth = cli.truth = app.add_subcommand(
+        "truth", "path-trace a scene's synthetic real world: DIR/captured/%04d.png (8-bit sRGB, what the camera films), "
+                 "DIR/truth/%04d.exr (linear, with the virtual objects and lights really there), DIR/poses.json");
+    truth->add_option("SCENE", t.scene, "the scene file (docs/scene-format.md, its truth section)")->required();
+    truth->add_option("--out", t.out, "the output directory")->required();
+    truth->add_option("--frames", t.frames, "frames along the camera path")->check(CLI::Range(1, 100000));
+    truth->add_option("--samples", t.samples, "paths per pixel")->check(CLI::Range(1, 1 << 20));
+    truth->add_option("--seed", t.seed, "the path tracer's seed (the same seed, the same images)");
+    truth->add_option("--size", t.size, "image size WxH instead of the calibration's (its intrinsics scaled)")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return std::regex_match(text, std::regex(R"([1-9]\d{0,4}x[1-9]\d{0,4})")) ? "" : "expected WxH, such as 640x480";
+            },
+            "WxH"));
+    truth->add_option("--threads", t.threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
 }
 
 }  // namespace phantom::apps

@@ -1,4 +1,4 @@
-// phantom-trace's command line: the detect, calibrate and phantom subcommands and their options,
+// phantom-trace's command line: the detect, calibrate, phantom and truth subcommands and their options,
 // set up apart from running them, so that the fuzz build (tests/fuzz) parses argv exactly as the
 // program does.
 #pragma once
@@ -7,6 +7,8 @@
 #include "engine/track/tag_detector.h"
 
 #include <CLI/CLI.hpp>
+
+#include <cstdint>
 
 #include <string>
 #include <vector>
@@ -24,6 +26,15 @@ struct CameraOptions {
     double fx = 0, fy = 0, cx = 0, cy = 0;
 };
 
+// phantom-trace truth: the captured video and the ground truth of a synthetic real world.
+struct TruthOptions {
+    std::string scene, out, size;  // size: WxH, empty for the scene's calibration
+    int frames = 1;
+    int samples = 64;
+    uint64_t seed = 1;
+    int threads = 0;  // 0: the hardware's
+};
+
 struct TraceCli {
     std::string image, out, polygon, board = "9x6";
     double tagSize = 0, square = 0.025, subdivide = 0;
@@ -35,6 +46,8 @@ struct TraceCli {
     CLI::App* detect = nullptr;
     CLI::App* calibrate = nullptr;
     CLI::App* trace = nullptr;
+    TruthOptions truthOptions;
+    CLI::App* truth = nullptr;
 };
 
 void addTraceCli(CLI::App& app, TraceCli& cli);

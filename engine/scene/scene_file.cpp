@@ -340,6 +340,20 @@ PhantomDesc readPhantom(Fields& f, const SceneDesc& scene, std::set<std::string>
         traced.subdivide = t.within("subdivide", 0.0, kMaxCoordinate, 0.0);
         p.traced = std::move(traced);
     });
+    p.look.albedo = f.vec3("albedo", p.look.albedo);
+    for (int c = 0; c < 3; ++c) {
+        if (p.look.albedo[c] < 0 || p.look.albedo[c] > 1) f.fail("albedo", "each channel must be in [0, 1]");
+    }
+    f.object("texture", [&](Fields& t) {
+        p.look.texture = t.existingFile("file");
+        const std::vector<double> size = t.numbers("size", 2);
+        for (size_t i = 0; i < 2; ++i) {
+            if (!(size[i] > 0 && size[i] <= kMaxCoordinate)) {
+                t.fail("size[" + std::to_string(i) + "]", "must be in (0, " + readable(kMaxCoordinate) + "] metres");
+            }
+        }
+        p.look.textureSize = {size[0], size[1]};
+    });
     return p;
 }
 
@@ -454,6 +468,20 @@ FireDesc readFire(Fields& f, const SceneDesc& scene, std::set<std::string>& name
     return fire;
 }
 
+void readTruth(Fields& f, TruthDesc& truth) {
+    f.object("camera_path", [&](Fields& c) {
+        truth.center = c.vec3("center", truth.center, kMaxCoordinate);
+        // A camera straight above the centre would have no direction for the image's up.
+        truth.radius = c.positiveAtMost("radius", kMaxCoordinate, truth.radius);
+        truth.height = c.within("height", -kMaxCoordinate, kMaxCoordinate, truth.height);
+        truth.startDegrees = c.within("start_degrees", -kMaxDegrees, kMaxDegrees, truth.startDegrees);
+        truth.degreesPerFrame = c.within("degrees_per_frame", -360.0, 360.0, truth.degreesPerFrame);
+    });
+    truth.bounces = f.integer("bounces", 0, 64, truth.bounces);
+    truth.noise = f.within("noise", 0.0, 255.0, truth.noise);
+    truth.blur = f.within("blur", 0.0, 100.0, truth.blur);
+}
+
 SceneDesc parse(const json& root, const std::filesystem::path& file) {
     SceneDesc scene;
     scene.file = file;
@@ -516,6 +544,7 @@ SceneDesc parse(const json& root, const std::filesystem::path& file) {
     f.object("compositing", [&](Fields& c) { readCompositing(c, scene.compositing); });
     f.object("shadows", [&](Fields& s) { readShadows(s, scene.shadows); });
     f.eachObject("fire", [&](Fields& fire) { scene.fires.push_back(readFire(fire, scene, fireNames)); });
+    f.object("truth", [&](Fields& t) { readTruth(t, scene.truth.emplace()); });
     f.finish();
     size_t groups = 0;
     for (const FireDesc& fire : scene.fires) groups += static_cast<size_t>(fire.groups);

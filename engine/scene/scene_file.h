@@ -83,11 +83,20 @@ struct TracedPolygon {
     double subdivide = 0.0;          // longest edge after subdivision, metres (0: none)
 };
 
+// How a real object looks, for the ground truth (phantom-trace truth) alone: the renderer knows a
+// real surface only through the camera's image of it.
+struct SurfaceLook {
+    glm::dvec3 albedo{0.6};
+    std::filesystem::path texture;      // an 8-bit sRGB image laid along the world's z axis, repeated;
+    glm::dvec2 textureSize{1.0, 1.0};   // the metres one copy covers along world x and y
+};
+
 struct PhantomDesc {
     std::string name;
     std::filesystem::path mesh;          // or
     std::optional<TracedPolygon> traced; // a polygon on its marker's plane
     Placement pose;
+    SurfaceLook look;
 };
 
 struct ProbeDesc {
@@ -158,6 +167,18 @@ struct ReceiverDesc {
     std::filesystem::path bake;  // phantom-bake OBJECT --receiver PHANTOM_MESH --out FILE
 };
 
+// The synthetic real world's camera and sensor (phantom-trace truth). The camera orbits `center`
+// at `radius` from it and `height` above it (world z is up), starting `startDegrees` from world +x
+// and turning `degreesPerFrame` each frame, always looking at `center`.
+struct TruthDesc {
+    glm::dvec3 center{0.0};
+    double radius = 0.6, height = 0.5;
+    double startDegrees = 0.0, degreesPerFrame = 1.0;
+    int bounces = 3;     // diffuse bounces of the path tracer
+    double noise = 0.0;  // the captured frames' sensor noise: standard deviation in 8-bit levels
+    double blur = 0.0;   // the captured frames' Gaussian blur: standard deviation in pixels
+};
+
 struct SceneDesc {
     std::filesystem::path file;
     std::string input = "demo";  // capture source; phantom-hmd --input overrides it
@@ -174,6 +195,7 @@ struct SceneDesc {
     CompositingDesc compositing;
     ShadowsDesc shadows;
     std::vector<FireDesc> fires;
+    std::optional<TruthDesc> truth;
 
     bool hasProbe() const { return probe || !probes.empty(); }
     const MarkerDesc* marker(int id) const;

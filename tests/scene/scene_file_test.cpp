@@ -251,5 +251,37 @@ TEST(SceneFile, RelativePathsAreRelativeToTheSceneFile) {
     EXPECT_THROW(readScene(dir / "scene.json"), SceneError);
 }
 
+// The synthetic real world's additions (phantom-trace truth): a real object's look and the camera path.
+TEST(SceneFile, TheTruthsLookAndCameraPathAreReadAndChecked) {
+    const std::string data = kData.string();
+    const std::string scene = R"({"version": 1,
+  "phantoms": [{"name": "teapot", "mesh": ")" + data + R"(/meshes/utah_teapot.obj", "albedo": [0.5, 0.4, 0.3],
+                "texture": {"file": ")" + data + R"(/calib/left01.jpg", "size": [0.2, 0.1]}}],
+  "truth": {"camera_path": {"center": [0, 0, 0.1], "radius": 0.4, "height": 0.3, "start_degrees": 10,
+                            "degrees_per_frame": 2}, "bounces": 5, "noise": 1.5, "blur": 0.5}})";
+    const SceneDesc read = parseScene(scene, "/tmp/truth.json");
+    EXPECT_EQ(read.phantoms[0].look.albedo, glm::dvec3(0.5, 0.4, 0.3));
+    EXPECT_EQ(read.phantoms[0].look.texture, kData / "calib" / "left01.jpg");
+    EXPECT_EQ(read.phantoms[0].look.textureSize, glm::dvec2(0.2, 0.1));
+    ASSERT_TRUE(read.truth);
+    EXPECT_EQ(read.truth->center, glm::dvec3(0, 0, 0.1));
+    EXPECT_EQ(read.truth->radius, 0.4);
+    EXPECT_EQ(read.truth->height, 0.3);
+    EXPECT_EQ(read.truth->startDegrees, 10);
+    EXPECT_EQ(read.truth->degreesPerFrame, 2);
+    EXPECT_EQ(read.truth->bounces, 5);
+    EXPECT_EQ(read.truth->noise, 1.5);
+    EXPECT_EQ(read.truth->blur, 0.5);
+    EXPECT_FALSE(parseScene(R"({"version": 1})", "/tmp/min.json").truth);
+
+    expectError(replaced(scene, "\"albedo\": [0.5, 0.4, 0.3]", "\"albedo\": [0.5, 1.4, 0.3]"), "phantoms[0].albedo", "[0, 1]");
+    expectError(replaced(scene, "\"size\": [0.2, 0.1]", "\"size\": [0.2, 0]"), "phantoms[0].texture.size[1]", "(0, ");
+    expectError(replaced(scene, "left01.jpg", "none.jpg"), "phantoms[0].texture.file", "does not exist");
+    expectError(replaced(scene, "\"radius\": 0.4", "\"radius\": 0"), "truth.camera_path.radius", "greater than 0");
+    expectError(replaced(scene, "\"bounces\": 5", "\"bounces\": 65"), "truth.bounces", "[0, 64]");
+    expectError(replaced(scene, "\"noise\": 1.5", "\"noise\": -1"), "truth.noise", "[0, 255]");
+    expectError(replaced(scene, "\"blur\": 0.5", "\"blurr\": 0.5"), "truth.blurr", "unknown field");
+}
+
 }  // namespace
 }  // namespace phantom::scene
