@@ -35,7 +35,7 @@ find_package(glm REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 if(NOT PHANTOM_CORE_ONLY)
-  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d highgui)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d highgui quality)
   find_package(apriltag REQUIRED)
   find_package(OpenEXR REQUIRED)
   find_package(embree 3 REQUIRED)

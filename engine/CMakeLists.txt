@@ -127,7 +127,7 @@ if(NOT PHANTOM_CORE_ONLY)
   target_link_libraries(phantom_scene_file PUBLIC phantom_track glm::glm PRIVATE nlohmann_json::nlohmann_json)
 
   # The synthetic real world of a scene file, for the ground truth of a frame (path-traced).
-  add_library(phantom_truth STATIC reference/truth_files.cpp reference/truth_world.cpp)
+  add_library(phantom_truth STATIC reference/frame_error.cpp reference/truth_files.cpp reference/truth_world.cpp)
   target_link_libraries(phantom_truth PUBLIC phantom_reference phantom_scene_file opencv_core
-    PRIVATE phantom_track phantom_io OpenEXR::OpenEXR opencv_imgcodecs opencv_imgproc)
+    PRIVATE phantom_track phantom_io OpenEXR::OpenEXR opencv_imgcodecs opencv_imgproc opencv_quality)
 endif()

@@ -248,10 +248,10 @@ endif()
 
 add_subdirectory(fuzz)
 
-# The ground-truth path tracer against closed forms (issue 11).
-add_executable(phantom_truth_tests truth/path_tracer_test.cpp)
+# The ground-truth path tracer and the error of a frame against closed forms (issue 11).
+add_executable(phantom_truth_tests truth/frame_error_test.cpp truth/path_tracer_test.cpp)
 target_include_directories(phantom_truth_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_truth_tests PRIVATE phantom_reference phantom_scene opencv_calib3d glm::glm GTest::gtest_main)
+target_link_libraries(phantom_truth_tests PRIVATE phantom_truth phantom_reference phantom_scene opencv_calib3d glm::glm GTest::gtest_main)
 target_compile_definitions(phantom_truth_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_truth_tests DISCOVERY_TIMEOUT 60)
 

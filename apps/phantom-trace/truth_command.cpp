@@ -39,12 +39,30 @@ void writeCaptured(const std::filesystem::path& path, const cv::Mat& bgr) {
 
 reference::LinearImage linear(const reference::TraceImage& image) { return {image.width, image.height, image.radiance}; }
 
+// The virtual content's own pixels (seen through the pixel's centre), and the real pixels it changed
+// by more than half an 8-bit level once encoded, as the camera would show the change.
+std::vector<reference::PixelRegion> regionsOf(const reference::TraceImage& captured, const reference::TraceImage& truth, size_t realSurfaces) {
+    std::vector<reference::PixelRegion> regions(truth.radiance.size(), reference::PixelRegion::UntouchedReal);
+    for (size_t i = 0; i < regions.size(); ++i) {
+        if (truth.centreSurface[i] != ~0u && truth.centreSurface[i] >= realSurfaces) {
+            regions[i] = reference::PixelRegion::Virtual;
+            continue;
+        }
+        for (int c = 0; c < 3; ++c) {
+            const double change = 255.0 * std::abs(reference::srgbFromLinear(truth.radiance[i][c]) - reference::srgbFromLinear(captured.radiance[i][c]));
+            if (change > 0.5) regions[i] = reference::PixelRegion::ChangedReal;
+        }
+    }
+    return regions;
+}
+
 json poseJson(int frame, const glm::dmat4& cameraFromWorld) {
     json rotation = json::array();
     for (int r = 0; r < 3; ++r) rotation.push_back({cameraFromWorld[0][r], cameraFromWorld[1][r], cameraFromWorld[2][r]});
     return {{"frame", frame},
             {"captured", "captured/" + frameName(frame, "png")},
             {"truth", "truth/" + frameName(frame, "exr")},
+            {"regions", "masks/" + frameName(frame, "png")},
             {"camera_from_world", {{"rotation", rotation}, {"translation", {cameraFromWorld[3][0], cameraFromWorld[3][1], cameraFromWorld[3][2]}}}}};
 }
 
@@ -84,7 +102,7 @@ int runTruth(const TruthOptions& options) {
     const scene::SceneDesc scene = scene::readScene(options.scene);
     const std::unique_ptr<reference::TruthWorld> world = reference::buildTruthWorld(scene, size);
     const bool anythingVirtual = world->truth.surfaces.size() > world->realSurfaces || !world->truth.lights.empty();
-    for (const char* sub : {"captured", "truth"}) {
+    for (const char* sub : {"captured", "truth", "masks"}) {
         std::filesystem::create_directories(out / sub, error);
         if (error) throw std::runtime_error("cannot create '" + (out / sub).string() + "': " + error.message());
     }
@@ -104,6 +122,8 @@ int runTruth(const TruthOptions& options) {
         writeCaptured(out / "captured" / frameName(frame, "png"), reference::captureFrame(captured, world->path, settings.seed));
         const reference::TraceImage truth = anythingVirtual ? reference::tracePaths(world->truth, camera, settings) : captured;
         reference::writeLinearExr(out / "truth" / frameName(frame, "exr"), linear(truth));
+        reference::writeRegionMask(out / "masks" / frameName(frame, "png"), truth.width, truth.height,
+                                   regionsOf(captured, truth, world->realSurfaces));
         frames.push_back(poseJson(frame, camera.cameraFromWorld));
         if (frame == 0) firstTruth = truth;
         std::printf("frame %d of %d\n", frame + 1, options.frames);

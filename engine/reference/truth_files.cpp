@@ -8,6 +8,8 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <exception>
 
 namespace phantom::reference {
@@ -63,6 +65,41 @@ LinearImage readLinearExr(const std::filesystem::path& path) {
     } catch (const std::exception& e) {
         throw std::runtime_error("cannot read '" + path.string() + "' as a linear EXR image: " + e.what());
     }
+}
+
+
+
+void writeRegionMask(const std::filesystem::path& path, uint32_t width, uint32_t height, const std::vector<PixelRegion>& regions) {
+    if (regions.size() != size_t{width} * height) throw std::runtime_error("cannot write '" + path.string() + "': the mask is not its size");
+    cv::Mat grey(int(height), int(width), CV_8UC1);
+    for (size_t i = 0; i < regions.size(); ++i) {
+        const uint8_t level = regions[i] == PixelRegion::Virtual ? 255 : regions[i] == PixelRegion::ChangedReal ? 128 : 0;
+        grey.at<uint8_t>(int(i / width), int(i % width)) = level;
+    }
+    std::vector<uchar> encoded;
+    if (!cv::imencode(".png", grey, encoded)) throw std::runtime_error("cannot encode '" + path.string() + "' as PNG");
+    io::writeFileAtomically(path, std::span<const char>(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
+}
+
+std::vector<PixelRegion> readRegionMask(const std::filesystem::path& path, uint32_t width, uint32_t height) {
+    const cv::Mat grey = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (grey.empty() || grey.type() != CV_8UC1) throw std::runtime_error("cannot read '" + path.string() + "' as an 8-bit grey region mask");
+    if (grey.cols != int(width) || grey.rows != int(height)) {
+        throw std::runtime_error("region mask '" + path.string() + "' is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                                 ", the frame " + std::to_string(width) + "x" + std::to_string(height));
+    }
+    std::vector<PixelRegion> regions;
+    for (int y = 0; y < grey.rows; ++y) {
+        for (int x = 0; x < grey.cols; ++x) {
+            const uint8_t level = grey.at<uint8_t>(y, x);
+            if (level != 0 && level != 128 && level != 255) {
+                throw std::runtime_error("region mask '" + path.string() + "' has grey level " + std::to_string(level) + " at (" +
+                                         std::to_string(x) + ", " + std::to_string(y) + "): only 0, 128 and 255 are regions");
+            }
+            regions.push_back(level == 255 ? PixelRegion::Virtual : level == 128 ? PixelRegion::ChangedReal : PixelRegion::UntouchedReal);
+        }
+    }
+    return regions;
 }
 
 }  // namespace phantom::reference

@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -100,6 +101,8 @@ TEST(PhantomTraceTruth, WithNothingVirtualTheTruthIsTheCapturedFrameBeforeQuanti
         }
         EXPECT_LE(worst, 0.5 + 1e-6) << "frame " << frame;
         EXPECT_GT(brightest, 0.05);  // not a black frame
+        const auto regions = phantom::reference::readRegionMask(dir / "out" / "masks" / (name + ".png"), 64, 48);
+        EXPECT_EQ(std::count(regions.begin(), regions.end(), phantom::reference::PixelRegion::UntouchedReal), 64 * 48);
     }
     const json poses = readJson(dir / "out" / "poses.json");
     ASSERT_EQ(poses["frames"].size(), 2u);
@@ -153,6 +156,11 @@ TEST(PhantomTraceTruth, TheVirtualObjectAndLightAreInTheTruthOnly) {
     // its shadow change the rest.
     EXPECT_GT(brighter, 200u);
     EXPECT_GT(darker, 5u);
+    // The bunny's own pixels and the real ones the lamp changed are marked; the lamp reaches most.
+    const auto regions = phantom::reference::readRegionMask(dir / "out" / "masks" / "0000.png", 64, 48);
+    const auto count = [&](phantom::reference::PixelRegion r) { return std::count(regions.begin(), regions.end(), r); };
+    EXPECT_GT(count(phantom::reference::PixelRegion::Virtual), 20);
+    EXPECT_GT(count(phantom::reference::PixelRegion::ChangedReal), 200);
 }
 
 TEST(PhantomTraceTruth, WhatTheTruthCannotRenderIsRefusedBeforeAnythingIsWritten) {
