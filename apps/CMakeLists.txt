@@ -21,6 +21,7 @@ target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common n
 
 # The scene runtime: capture, tracking, and the scene's frame (OpenCV and the engine's loaders).
 add_library(phantom_scene_runtime STATIC
+  phantom-hmd/frame_compare.cpp
   phantom-hmd/input_loss.cpp
   phantom-hmd/scene_assets.cpp
   phantom-hmd/scene_frame.cpp
@@ -28,7 +29,7 @@ add_library(phantom_scene_runtime STATIC
   phantom-hmd/scene_run.cpp
   phantom-hmd/stereo_input.cpp)
 target_link_libraries(phantom_scene_runtime PUBLIC phantom_hmd_lib phantom_scene_file phantom_track phantom_bake phantom_sh
-  opencv_imgcodecs)
+  phantom_truth opencv_imgcodecs)
 
 add_executable(phantom-hmd phantom-hmd/main.cpp phantom-hmd/hmd_options.cpp)
 target_link_libraries(phantom-hmd PRIVATE phantom_scene_runtime)

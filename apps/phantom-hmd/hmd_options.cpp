@@ -37,6 +37,9 @@ void addHmdOptions(CLI::App& app, HmdOptions& options) {
     app.add_option("--calib", options.calib, "OpenCV calibration (YAML/XML) instead of the scene's camera")
         ->needs(scene)
         ->excludes(app.get_option("--stereo-calibration"));
+    app.add_option("--compare", options.compare,
+                   "phantom-trace truth's DIR/truth: compare every frame with its truth in linear light; --stats gains error")
+        ->needs(scene);
     app.add_option("--quality", options.quality, "speed against accuracy: fast, balanced or reference")
         ->check(CLI::IsMember({"fast", "balanced", "reference"}))
         ->needs(scene);

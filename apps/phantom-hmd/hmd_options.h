@@ -38,6 +38,7 @@ struct HmdOptions {
     std::string onInputLoss = "end";
     double inputWait = 10;
     track::DetectorSettings detector;
+    std::string compare;
 };
 
 struct SizeText {

@@ -139,6 +139,7 @@ int main(int argc, char** argv) {
             if (app.count("--sharpening")) o.sharpening = d.sharpening;
             if (app.count("--threads")) o.threads = d.threads;
             run.trackingNice = options.trackingNice;
+            run.compare = options.compare;
             run.inputLoss = {options.onInputLoss == "wait" ? apps::OnInputLoss::Wait : apps::OnInputLoss::End, options.inputWait};
             if (app.count("--tracking")) {
                 run.trackingWait = options.tracking == "wait" ? apps::TrackingWait::EachFrame : apps::TrackingWait::Latest;

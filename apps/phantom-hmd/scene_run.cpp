@@ -4,6 +4,7 @@
 #include "apps/common/png.h"
 #include "apps/phantom-hmd/input_loss.h"
 #include "apps/phantom-hmd/run_fault.h"
+#include "apps/phantom-hmd/frame_compare.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_frame.h"
 #include "apps/phantom-hmd/scene_limits.h"
@@ -287,6 +288,8 @@ int runScene(const SceneRunOptions& options) {
     first.lights = lights.place(track::TrackResult{});
     executor.setGraph(frame.buildGraph(first));
     LatchLog latches(options.frames);
+    std::optional<FrameComparison> comparison;
+    if (!options.compare.empty()) comparison.emplace(options.compare);
     uint64_t recompiles = 0;
 
     track::CaptureThread capture(std::move(source), {options.paceFps});
@@ -347,8 +350,10 @@ int runScene(const SceneRunOptions& options) {
             const uint32_t slot = executor.beginFrame();
             collect();
             latches.complete(slot, frame);
+            if (comparison) comparison->completed(slot, frame.readback(slot), frame.width(), frame.height());
             captured[executor.frameIndex()] = camera->captureTime;
             frame.prepare(executor, slot, camera->image, state);
+            if (comparison) comparison->submitted(slot, camera->sequence);
             // The late latch: the newest tracking result once the frame is recorded, never an older one
             // than the graph was built with.
             executor.submitFrame([&] {
@@ -376,7 +381,10 @@ int runScene(const SceneRunOptions& options) {
     }
     finishFrames(executor, fault);
     collect();
-    for (uint32_t slot = 0; slot < executor.framesInFlight(); ++slot) latches.complete(slot, frame);
+    for (uint32_t slot = 0; slot < executor.framesInFlight(); ++slot) {
+        latches.complete(slot, frame);
+        if (comparison && !fault) comparison->completed(slot, frame.readback(slot), frame.width(), frame.height());
+    }
     const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart).count();
     tracking.latest();  // an error of the frame tracked last
     const track::TrackingCounts counts = tracking.counts();
@@ -403,6 +411,7 @@ int runScene(const SceneRunOptions& options) {
         json["input"] = inputLoss.toJson();
         if (fault) json["fault"] = faultJson(*fault, rendered);
         json["camera_state"] = latches.json();
+        if (comparison) json["error"] = comparison->json();
         json["graph"] = {{"compiles", executor.compileCount()},
                          {"slot_allocations", executor.slotAllocations()},
                          {"camera_state_allocations", frame.cameraStateAllocations()}};

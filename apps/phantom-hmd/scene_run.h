@@ -47,6 +47,7 @@ struct SceneRunOptions {
     std::optional<TrackingWait> trackingWait;
     int trackingNice = 10;  // the tracking thread's nice value above the renderer's with Latest (TrackingThreadOptions)
     InputLossOptions inputLoss;  // what a camera that goes away mid-run does (input_loss.h)
+    std::string compare;  // phantom-trace truth's DIR/truth: every frame's error against it (frame_compare.h)
 };
 
 int runScene(const SceneRunOptions& options);
