@@ -67,6 +67,8 @@ PlanarTexture tagTexture(TruthWorld& world, const scene::MarkerDesc& marker) {
 track::Calibration calibrationFor(const scene::SceneDesc& scene, std::optional<cv::Size> size) {
     if (scene.camera.source == scene::CameraDesc::Source::Demo) return track::demoCalibration(size.value_or(cv::Size(640, 480)));
     track::Calibration c = scene.camera.calibration;
+    // OpenCV's calibration files always carry the coefficients, zero for a perfect lens.
+    if (c.distortion.empty()) c.distortion.assign(5, 0.0);
     if (size && (size->width != c.width || size->height != c.height)) {
         // Pixel centres at integers: the image's edges, at -0.5 and size - 0.5, scale together.
         const double sx = double(size->width) / c.width, sy = double(size->height) / c.height;

@@ -27,8 +27,8 @@ using phantom::testing::runProgram;
 const fs::path kData = PHANTOM_TEST_DATA;
 const fs::path kScenes = PHANTOM_SCENES_DIR;
 
-// The table with its wood and tag 0 under the Uffizi probe, seen from 0.55 m; `virtualContent`
-// adds the bunny on the tag and a lamp.
+// The table with its wood and tag 0 under the Uffizi probe, seen from 0.57 m through a 64x48
+// camera (scaled by --size); `virtualContent` adds the bunny on the tag and a lamp.
 json tableScene(bool virtualContent) {
     const json onTable = {{"marker", 0}, {"position", {0, 0, -0.0333}}, {"rotation", {{"axis", {1, 0, 0}}, {"degrees", 90}}}};
     json table = onTable;
@@ -36,7 +36,8 @@ json tableScene(bool virtualContent) {
     table["mesh"] = (kScenes / "table.obj").string();
     table["texture"] = {{"file", (kScenes / "table_wood.ppm").string()}, {"size", {0.25, 0.25}}};
     json scene = {{"version", 1},
-                  {"camera", {{"calibration", "demo"}}},
+                  // A perfect lens given without coefficients: calibration.yml must still carry them.
+                  {"camera", {{"intrinsics", {{"fx", 57.6}, {"fy", 57.6}, {"cx", 31.5}, {"cy", 23.5}, {"width", 64}, {"height", 48}}}}},
                   {"markers", {{"tags", {{{"id", 0}, {"size", 0.16}}}}}},
                   {"phantoms", {table}},
                   {"probe", {{"file", (kData / "hdr" / "probulator_uffizi.hdr").string()},
