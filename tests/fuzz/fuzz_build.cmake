@@ -16,7 +16,7 @@ add_link_options(-fsanitize=address,undefined)
 
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d quality)
 find_package(apriltag REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(embree 3 REQUIRED)
