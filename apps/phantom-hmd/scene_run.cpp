@@ -2,9 +2,9 @@
 
 #include "apps/common/frame_bounds.h"
 #include "apps/common/png.h"
+#include "apps/phantom-hmd/frame_compare.h"
 #include "apps/phantom-hmd/input_loss.h"
 #include "apps/phantom-hmd/run_fault.h"
-#include "apps/phantom-hmd/frame_compare.h"
 #include "apps/phantom-hmd/run_stats.h"
 #include "apps/phantom-hmd/scene_frame.h"
 #include "apps/phantom-hmd/scene_limits.h"

@@ -66,24 +66,39 @@ json poseJson(int frame, const glm::dmat4& cameraFromWorld) {
             {"camera_from_world", {{"rotation", rotation}, {"translation", {cameraFromWorld[3][0], cameraFromWorld[3][1], cameraFromWorld[3][2]}}}}};
 }
 
-// Two renders with independent seeds differ by sqrt(2) times one render's noise.
-json noiseJson(const reference::TraceImage& a, const reference::TraceImage& b, int samples) {
-    double squared = 0, mean = 0;
+// Two renders with independent seeds differ by sqrt(2) times one render's noise: over the frame
+// and over each of its regions, so that it can be set against the errors measured there.
+json noiseJson(const reference::TraceImage& a, const reference::TraceImage& b, const std::vector<reference::PixelRegion>& regions,
+               int samples) {
+    struct Sums {
+        double squared = 0, mean = 0;
+        size_t pixels = 0;
+    } all, perRegion[3];
     for (size_t i = 0; i < a.radiance.size(); ++i) {
         const glm::dvec3 d = glm::dvec3(a.radiance[i]) - glm::dvec3(b.radiance[i]);
-        squared += glm::dot(d, d) / 3.0;
-        mean += (double(a.radiance[i].x) + a.radiance[i].y + a.radiance[i].z) / 3.0;
+        for (Sums* sums : {&all, &perRegion[size_t(regions[i])]}) {
+            sums->squared += glm::dot(d, d) / 3.0;
+            sums->mean += (double(a.radiance[i].x) + a.radiance[i].y + a.radiance[i].z) / 3.0;
+            ++sums->pixels;
+        }
     }
-    const double n = double(a.radiance.size());
-    const double rms = std::sqrt(squared / n / 2.0);
-    mean /= n;
-    return {{"samples", samples},
-            {"frame", 0},
-            {"rms", rms},
-            {"mean_radiance", mean},
-            {"relative_rms", mean > 0 ? rms / mean : 0.0},
-            {"psnr_db", rms > 0 ? 20.0 * std::log10(1.0 / rms) : 999.0},
-            {"method", "frame 0 rendered with --seed and --seed + 1; rms = RMS(difference) / sqrt(2), linear radiance, peak 1"}};
+    const auto summary = [](const Sums& s) {
+        if (s.pixels == 0) return json{{"pixels", 0}};
+        const double rms = std::sqrt(s.squared / double(s.pixels) / 2.0), mean = s.mean / double(s.pixels);
+        return json{{"pixels", s.pixels},
+                    {"rms", rms},
+                    {"mean_radiance", mean},
+                    {"relative_rms", mean > 0 ? rms / mean : 0.0},
+                    {"psnr_db", rms > 0 ? json(20.0 * std::log10(1.0 / rms)) : json(nullptr)}};
+    };
+    json out = summary(all);
+    out["samples"] = samples;
+    out["frame"] = 0;
+    out["virtual"] = summary(perRegion[size_t(reference::PixelRegion::Virtual)]);
+    out["changed_real"] = summary(perRegion[size_t(reference::PixelRegion::ChangedReal)]);
+    out["untouched_real"] = summary(perRegion[size_t(reference::PixelRegion::UntouchedReal)]);
+    out["method"] = "frame 0 rendered with --seed and --seed + 1; rms = RMS(difference) / sqrt(2), linear radiance, peak 1";
+    return out;
 }
 
 }  // namespace
@@ -113,6 +128,7 @@ int runTruth(const TruthOptions& options) {
     settings.threads = static_cast<unsigned>(options.threads);
     json frames = json::array();
     std::optional<reference::TraceImage> firstTruth;
+    std::vector<reference::PixelRegion> firstRegions;
     for (int frame = 0; frame < options.frames; ++frame) {
         const reference::TraceCamera camera{world->calibration, reference::truthCameraFromWorld(world->path, frame)};
         // The same seed for both renders: where the virtual content changes nothing, captured and
@@ -122,10 +138,13 @@ int runTruth(const TruthOptions& options) {
         writeCaptured(out / "captured" / frameName(frame, "png"), reference::captureFrame(captured, world->path, settings.seed));
         const reference::TraceImage truth = anythingVirtual ? reference::tracePaths(world->truth, camera, settings) : captured;
         reference::writeLinearExr(out / "truth" / frameName(frame, "exr"), linear(truth));
-        reference::writeRegionMask(out / "masks" / frameName(frame, "png"), truth.width, truth.height,
-                                   regionsOf(captured, truth, world->realSurfaces));
+        const std::vector<reference::PixelRegion> regions = regionsOf(captured, truth, world->realSurfaces);
+        reference::writeRegionMask(out / "masks" / frameName(frame, "png"), truth.width, truth.height, regions);
         frames.push_back(poseJson(frame, camera.cameraFromWorld));
-        if (frame == 0) firstTruth = truth;
+        if (frame == 0) {
+            firstTruth = truth;
+            firstRegions = regions;
+        }
         std::printf("frame %d of %d\n", frame + 1, options.frames);
         std::fflush(stdout);
     }
@@ -144,11 +163,11 @@ int runTruth(const TruthOptions& options) {
 
     settings.seed = (options.seed + 1) * 0x9e3779b97f4a7c15ull;
     const reference::TraceCamera first{world->calibration, reference::truthCameraFromWorld(world->path, 0)};
-    const json noise = noiseJson(*firstTruth, reference::tracePaths(world->truth, first, settings), options.samples);
+    const json noise = noiseJson(*firstTruth, reference::tracePaths(world->truth, first, settings), firstRegions, options.samples);
     io::writeFileAtomically(out / "noise.json", noise.dump(2) + "\n");
-    std::printf("wrote %d frames of %dx%d at %d samples to %s; the truth's noise: RMS %.5f of mean radiance %.4f (%.2f %%, PSNR %.1f dB)\n",
+    std::printf("wrote %d frames of %dx%d at %d samples to %s; the truth's noise: RMS %.5f of mean radiance %.4f (%.2f %%, PSNR %s dB)\n",
                 options.frames, c.width, c.height, options.samples, out.string().c_str(), noise["rms"].get<double>(),
-                noise["mean_radiance"].get<double>(), 100.0 * noise["relative_rms"].get<double>(), noise["psnr_db"].get<double>());
+                noise["mean_radiance"].get<double>(), 100.0 * noise["relative_rms"].get<double>(), noise["psnr_db"].dump().c_str());
     return 0;
 }
 

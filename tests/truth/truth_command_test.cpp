@@ -111,6 +111,7 @@ TEST(PhantomTraceTruth, WithNothingVirtualTheTruthIsTheCapturedFrameBeforeQuanti
     const json noise = readJson(dir / "out" / "noise.json");
     EXPECT_GT(noise["rms"].get<double>(), 0.0);
     EXPECT_TRUE(std::isfinite(noise["psnr_db"].get<double>()));
+    EXPECT_EQ(noise["untouched_real"]["pixels"], 64 * 48);
 }
 
 TEST(PhantomTraceTruth, TheCapturedTagIsFoundAtThePosePosesJsonGives) {
@@ -162,6 +163,9 @@ TEST(PhantomTraceTruth, TheVirtualObjectAndLightAreInTheTruthOnly) {
     const auto count = [&](phantom::reference::PixelRegion r) { return std::count(regions.begin(), regions.end(), r); };
     EXPECT_GT(count(phantom::reference::PixelRegion::Virtual), 20);
     EXPECT_GT(count(phantom::reference::PixelRegion::ChangedReal), 200);
+    const json noise = readJson(dir / "out" / "noise.json");
+    EXPECT_EQ(noise["virtual"]["pixels"], count(phantom::reference::PixelRegion::Virtual));
+    EXPECT_GT(noise["virtual"]["rms"].get<double>(), 0.0);
 }
 
 TEST(PhantomTraceTruth, WhatTheTruthCannotRenderIsRefusedBeforeAnythingIsWritten) {
