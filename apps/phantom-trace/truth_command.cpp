@@ -165,9 +165,10 @@ int runTruth(const TruthOptions& options) {
     const reference::TraceCamera first{world->calibration, reference::truthCameraFromWorld(world->path, 0)};
     const json noise = noiseJson(*firstTruth, reference::tracePaths(world->truth, first, settings), firstRegions, options.samples);
     io::writeFileAtomically(out / "noise.json", noise.dump(2) + "\n");
-    std::printf("wrote %d frames of %dx%d at %d samples to %s; the truth's noise: RMS %.5f of mean radiance %.4f (%.2f %%, PSNR %s dB)\n",
+    const std::string psnr = noise["psnr_db"].is_number() ? std::to_string(noise["psnr_db"].get<double>()) + " dB" : "identical";
+    std::printf("wrote %d frames of %dx%d at %d samples to %s; the truth's noise: RMS %.5f of mean radiance %.4f (%.2f %%, PSNR %s)\n",
                 options.frames, c.width, c.height, options.samples, out.string().c_str(), noise["rms"].get<double>(),
-                noise["mean_radiance"].get<double>(), 100.0 * noise["relative_rms"].get<double>(), noise["psnr_db"].dump().c_str());
+                noise["mean_radiance"].get<double>(), 100.0 * noise["relative_rms"].get<double>(), psnr.c_str());
     return 0;
 }
 
