@@ -27,6 +27,7 @@ target_link_libraries(phantom_hmd_lib PUBLIC phantom_passes phantom_app_common n
 
 # The scene runtime: capture, tracking, and the scene's frame (OpenCV and the engine's loaders).
 add_library(phantom_scene_runtime STATIC
+  phantom-hmd/frame_compare.cpp
   phantom-hmd/input_loss.cpp
   phantom-hmd/live_probe.cpp
   phantom-hmd/scene_assets.cpp
@@ -35,7 +36,7 @@ add_library(phantom_scene_runtime STATIC
   phantom-hmd/scene_run.cpp
   phantom-hmd/stereo_input.cpp)
 target_link_libraries(phantom_scene_runtime PUBLIC phantom_hmd_lib phantom_scene_file phantom_track phantom_bake phantom_sh
-  opencv_imgcodecs)
+  phantom_truth opencv_imgcodecs)
 
 add_executable(phantom-hmd phantom-hmd/main.cpp phantom-hmd/hmd_options.cpp)
 target_link_libraries(phantom-hmd PRIVATE phantom_scene_runtime)
@@ -101,6 +102,7 @@ add_executable(phantom-bake
   phantom-bake/probe_command.cpp)
 target_link_libraries(phantom-bake PRIVATE phantom_bake phantom_sh phantom_app_common nlohmann_json::nlohmann_json)
 
-add_executable(phantom-trace phantom-trace/main.cpp phantom-trace/polygon_window.cpp phantom-trace/trace_cli.cpp)
-target_link_libraries(phantom-trace PRIVATE phantom_track phantom_app_common nlohmann_json::nlohmann_json opencv_imgcodecs
+add_executable(phantom-trace phantom-trace/main.cpp phantom-trace/polygon_window.cpp phantom-trace/trace_cli.cpp
+  phantom-trace/truth_command.cpp)
+target_link_libraries(phantom-trace PRIVATE phantom_track phantom_truth phantom_app_common nlohmann_json::nlohmann_json opencv_imgcodecs
   opencv_calib3d opencv_highgui)

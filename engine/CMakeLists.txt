@@ -69,9 +69,11 @@ if(NOT PHANTOM_CORE_ONLY)
     reference/irradiance_reference.cpp
     reference/light_reference.cpp
     reference/mirror_ball_reference.cpp
+    reference/path_tracer.cpp
+    reference/probe_sampler.cpp
     reference/shadow_reference.cpp
     reference/transfer_reference.cpp)
-  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene phantom_lighting PRIVATE phantom_bake embree)
+  target_link_libraries(phantom_reference PUBLIC phantom_sh phantom_scene phantom_lighting phantom_track PRIVATE phantom_bake embree opencv_calib3d)
 endif()
 
 if(NOT PHANTOM_CORE_ONLY)
@@ -128,4 +130,9 @@ if(NOT PHANTOM_CORE_ONLY)
   # Scene files (JSON): camera, input, markers, phantoms, probe, virtual objects, receivers.
   add_library(phantom_scene_file STATIC scene/scene_file.cpp)
   target_link_libraries(phantom_scene_file PUBLIC phantom_track glm::glm PRIVATE nlohmann_json::nlohmann_json)
+
+  # The synthetic real world of a scene file, for the ground truth of a frame (path-traced).
+  add_library(phantom_truth STATIC reference/frame_error.cpp reference/truth_files.cpp reference/truth_world.cpp)
+  target_link_libraries(phantom_truth PUBLIC phantom_reference phantom_scene_file opencv_core
+    PRIVATE phantom_track phantom_io OpenEXR::OpenEXR opencv_imgcodecs opencv_imgproc opencv_quality)
 endif()

@@ -278,3 +278,30 @@ target_compile_definitions(phantom_progress_tests PRIVATE PHANTOM_HMD_PATH="$<TA
   PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_BUNNY="${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/probulator_bunny.obj")
 add_dependencies(phantom_progress_tests phantom-hmd phantom-bake)
 gtest_discover_tests(phantom_progress_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PHANTOM_VALIDATE=1")
+
+# The ground-truth path tracer and the error of a frame against closed forms (issue 11).
+add_executable(phantom_truth_tests truth/frame_error_test.cpp truth/path_tracer_test.cpp)
+target_include_directories(phantom_truth_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_truth_tests PRIVATE phantom_truth phantom_reference phantom_scene opencv_calib3d glm::glm GTest::gtest_main)
+target_compile_definitions(phantom_truth_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(phantom_truth_tests DISCOVERY_TIMEOUT 60)
+
+# phantom-trace truth end to end at small sizes: the captured video, the truth and their agreement.
+add_executable(phantom_truth_command_tests truth/truth_command_test.cpp)
+target_include_directories(phantom_truth_command_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_truth_command_tests PRIVATE phantom_truth phantom_track GTest::gtest_main nlohmann_json::nlohmann_json
+  opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(phantom_truth_command_tests PRIVATE PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_truth_command_tests phantom-trace)
+gtest_discover_tests(phantom_truth_command_tests DISCOVERY_TIMEOUT 60)
+
+# phantom-hmd --compare against phantom-trace truth on lavapipe under validation.
+add_executable(phantom_truth_compare_tests truth/truth_compare_test.cpp)
+target_include_directories(phantom_truth_compare_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_truth_compare_tests PRIVATE phantom_truth GTest::gtest_main nlohmann_json::nlohmann_json opencv_imgcodecs)
+target_compile_definitions(phantom_truth_compare_tests PRIVATE PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
+  PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_truth_compare_tests phantom-trace phantom-hmd)
+gtest_discover_tests(phantom_truth_compare_tests DISCOVERY_TIMEOUT 60)

@@ -54,6 +54,7 @@ struct SceneRunOptions {
     // --stereo: both eyes through one graph of two views (scene_frame.h); the tracked camera is the
     // stereo calibration's left one, in place of the scene's camera.
     std::optional<StereoInputOptions> stereo{};
+    std::string compare{};  // phantom-trace truth's DIR/truth: every frame's error against it (frame_compare.h)
 };
 
 int runScene(const SceneRunOptions& options);
