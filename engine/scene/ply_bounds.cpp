@@ -170,6 +170,14 @@ void checkPlyCounts(const std::filesystem::path& path) {
                 throw MeshError("mesh '" + name + "': PLY element '" + element.name + "' has count '" + count +
                                 "', not a whole number up to " + std::to_string(kMaxPlyElementCount));
             }
+            // The importer sizes an element's storage by its first declaration and writes a second
+            // one's entries past it (a heap overflow found by tests/fuzz, seen by valgrind).
+            for (const Element& earlier : elements) {
+                if (earlier.name == element.name) {
+                    throw MeshError("mesh '" + name + "': line " + std::to_string(number) + " declares PLY element '" + element.name +
+                                    "' a second time");
+                }
+            }
             element.count = std::stoull(count);
             if (element.count > kMaxPlyElementCount) {
                 throw MeshError("mesh '" + name + "': PLY element '" + element.name + "' declares " + count +
