@@ -2,6 +2,7 @@
 
 #include "engine/graph/execute.h"
 #include "passes/fullscreen_draw.h"
+#include "passes/multiview.h"
 
 #include <glm/glm.hpp>
 
@@ -19,7 +20,7 @@ struct Push {
 vk::GraphicsPipelineDesc backgroundDesc(VkFormat outputFormat, uint32_t viewMask) {
     vk::GraphicsPipelineDesc desc;
     desc.vertexShader = "fullscreen.vert";
-    desc.fragmentShader = "composite.frag";
+    desc.fragmentShader = shaderForViews("composite.frag", viewMask);
     desc.colorFormats = {outputFormat};
     desc.viewMask = viewMask;
     return desc;

@@ -1,5 +1,6 @@
 #include "apps/phantom-hmd/demo_frame.h"
 
+#include "passes/multiview.h"
 #include "passes/readback.h"
 
 #include <algorithm>
@@ -37,7 +38,7 @@ DemoFrame::DemoFrame(vk::Context& context, const DemoSize& size, uint32_t frames
     : context_(context),
       size_(size),
       spin_(context),
-      composite_(context, kOutputFormat, size.views > 1 ? (1u << size.views) - 1 : 0),
+      composite_(context, kOutputFormat, passes::viewMaskOf(size.views)),
       camera_(context, size.width, size.height, framesInFlight, passes::PixelLayout::RGBA8, size.views),
       cameraFrame_(size_t{size.width} * size.height * 4),
       outputs_(context, size.width, size.height, size.views, framesInFlight) {}
