@@ -181,6 +181,18 @@ target_compile_definitions(phantom_hmd_stereo_scene_tests PRIVATE PHANTOM_HMD_PA
 add_dependencies(phantom_hmd_stereo_scene_tests phantom-hmd phantom-bake)
 gtest_discover_tests(phantom_hmd_stereo_scene_tests DISCOVERY_TIMEOUT 60)
 
+# The photo demo on the real duckietown photo, on lavapipe: the bunny where OpenCV's pose of the
+# detected tag projects it, its shadow away from the probe's light, the rest of the photo untouched.
+add_executable(phantom_hmd_photo_demo_tests apps/hmd_photo_demo_test.cpp)
+target_include_directories(phantom_hmd_photo_demo_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(phantom_hmd_photo_demo_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+  opencv_imgcodecs opencv_imgproc opencv_calib3d)
+target_compile_definitions(phantom_hmd_photo_demo_tests PRIVATE PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>"
+  PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>" PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_hmd_photo_demo_tests phantom-hmd phantom-bake phantom-trace)
+gtest_discover_tests(phantom_hmd_photo_demo_tests DISCOVERY_TIMEOUT 60)
+
 # The scene runtime's CPU side: traced phantoms on a real photo, lighting in each object's frame.
 add_executable(phantom_scene_assets_tests apps/scene_assets_test.cpp)
 target_link_libraries(phantom_scene_assets_tests PRIVATE phantom_scene_runtime GTest::gtest_main)
