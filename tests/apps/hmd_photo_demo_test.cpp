@@ -55,10 +55,10 @@ struct TagPose {
     cv::Vec3d rvec, tvec;
 };
 
-// Tag 144's pose from its detected corners by OpenCV's IPPE_SQUARE, independent of the project's
-// pose code. phantom-trace gives the corners in apriltag's order, which in the tag frame (x right,
-// y up) runs (-,-), (+,-), (+,+), (-,+); IPPE_SQUARE wants (-,+), (+,+), (+,-), (-,-).
-TagPose detectedPose(const fs::path& dir) {
+// A tag's pose from its detected corners by OpenCV's IPPE_SQUARE, independent of the project's pose
+// code. phantom-trace gives the corners in apriltag's order, which in the tag frame (x right, y up)
+// runs (-,-), (+,-), (+,+), (-,+); IPPE_SQUARE wants (-,+), (+,+), (+,-), (-,-).
+TagPose detectedPose(const fs::path& dir, int id) {
     const auto detect = runProgram(PHANTOM_TRACE_PATH,
                                    "detect --image '" + kPhoto.string() +
                                        "' --fx 338.5633 --fy 338.9393 --cx 336.4550 --cy 230.4870 --tag-size 0.065 --decimate 1",
@@ -66,7 +66,7 @@ TagPose detectedPose(const fs::path& dir) {
     EXPECT_EQ(detect.exitCode, 0) << detect.output;
     const json detections = json::parse(detect.output)["detections"];
     for (const json& tag : detections) {
-        if (tag["id"] != kTagId) continue;
+        if (tag["id"] != id) continue;
         std::vector<cv::Point2d> corners;
         for (int i : {3, 2, 1, 0}) corners.emplace_back(tag["corners"][i][0], tag["corners"][i][1]);
         const double h = kTagSize / 2;
@@ -76,8 +76,15 @@ TagPose detectedPose(const fs::path& dir) {
                                  cv::SOLVEPNP_IPPE_SQUARE));
         return pose;
     }
-    ADD_FAILURE() << "tag " << kTagId << " not detected: " << detect.output;
+    ADD_FAILURE() << "tag " << id << " not detected: " << detect.output;
     return {};
+}
+
+// A tag's z axis (out of its face) in the camera frame.
+cv::Vec3d tagNormal(const TagPose& pose) {
+    cv::Matx33d rotation;
+    cv::Rodrigues(pose.rvec, rotation);
+    return {rotation(0, 2), rotation(1, 2), rotation(2, 2)};
 }
 
 std::vector<cv::Point2d> project(const std::vector<cv::Point3d>& points, const TagPose& pose) {
@@ -166,7 +173,12 @@ TEST(PhotoDemo, TheBunnyLiesWhereTheDetectedTagPoseProjectsIt) {
     const cv::Mat output = runOnPhoto(dir);
     ASSERT_EQ(output.size(), photo.size());
 
-    const TagPose pose = detectedPose(dir);
+    const TagPose pose = detectedPose(dir, kTagId);
+    // The pose is sane: tag 144, 0.69 m away, faces the camera and lies within 10 degrees of the plane
+    // of tag 198, a sign lying flat on the same table, so the bunny stands upright on the table.
+    EXPECT_NEAR(cv::norm(pose.tvec), 0.69, 0.03);
+    EXPECT_LT(tagNormal(pose)[2], -0.3);
+    EXPECT_GT(tagNormal(pose).dot(tagNormal(detectedPose(dir, 198))), std::cos(10 * std::numbers::pi / 180));
     const std::vector<cv::Point3d> bunny = meshVertices(dir / "probulator_bunny.obj");
     ASSERT_EQ(bunny.size(), 2503u);
     // The mesh's bounds in the tag frame, their eight corners projected: everything the renderer
@@ -217,7 +229,7 @@ TEST(PhotoDemo, TheShadowFallsAwayFromTheProbesLightAndTheRestPassesThrough) {
     const cv::Mat photo = cv::imread(kPhoto.string(), cv::IMREAD_COLOR);
     const cv::Mat output = runOnPhoto(dir);
     ASSERT_EQ(output.size(), photo.size());
-    const TagPose pose = detectedPose(dir);
+    const TagPose pose = detectedPose(dir, kTagId);
 
     // Away from the receiver (the 0.25 m square phantom around the bunny: the sky the bunny hides
     // dims all of it a little) the camera image only went through sRGB decode, half float and encode.
