@@ -136,15 +136,20 @@ cv::Mat channelDifference(const cv::Mat& a, const cv::Mat& b) {
     return cv::max(channels[0], cv::max(channels[1], channels[2]));
 }
 
-// The photo demo's files in `dir`, baked at a low sample count; `receivers` false leaves the shadow
-// out, so that the only pixels changed are the bunny's.
+// The photo demo's scene in `dir` with its files beside it, baked there at a low sample count;
+// `receivers` false leaves the shadow out, so that the only pixels changed are the bunny's.
 fs::path photoScene(const fs::path& dir, bool receivers) {
-    for (const fs::path& file : {kScenes / "photo_demo.json", kScenes / "duckietown_camera.yml", kScenes / "table.obj",
-                                 kData / "meshes" / "probulator_bunny.obj", kData / "hdr" / "probulator_uffizi.hdr"}) {
+    for (const fs::path& file : {kScenes / "duckietown_camera.yml", kScenes / "table.obj", kData / "meshes" / "probulator_bunny.obj",
+                                 kData / "hdr" / "probulator_uffizi.hdr"}) {
         fs::copy_file(file, dir / file.filename(), fs::copy_options::overwrite_existing);
     }
     std::ifstream in(kScenes / "photo_demo.json");
     json scene = json::parse(in);
+    scene["input"] = kPhoto.string();
+    scene["probe"]["file"] = "probulator_uffizi.hdr";
+    scene["objects"][0]["mesh"] = "probulator_bunny.obj";
+    scene["objects"][0]["bake"] = "bunny.bake";
+    scene["receivers"][0]["bake"] = "table.bake";
     if (!receivers) scene["receivers"] = json::array();
     std::ofstream(dir / "scene.json") << scene.dump(2);
     const std::string common = " --order 3 --samples 64 --seed 1 --quiet";
