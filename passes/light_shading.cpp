@@ -60,12 +60,13 @@ LightShadingPass::LightShadingPass(const vk::Context& context, VkFormat frameFor
 LightShadingOutputs LightShadingPass::add(GraphBuilder& graph, const LightShadingInputs& in, ImageRef frame,
                                           bool intermediates) {
     in.mode.validate();
-    // The buffer's words: per object its albedo (rgb, one spare word), then the light list, with room
-    // for listCapacity entries so that culling keeps the buffer's size.
+    // The buffer's words: per object its albedo (rgb) and whether its environment light is in the
+    // camera image (1) or is the ambient (0), then the light list, with room for listCapacity
+    // entries so that culling keeps the buffer's size.
     std::vector<uint32_t> entries;
-    for (const glm::vec3& albedo : in.objectAlbedos) {
-        for (int c = 0; c < 3; ++c) entries.push_back(std::bit_cast<uint32_t>(albedo[c]));
-        entries.push_back(0u);
+    for (const ShadedObject& object : in.objects) {
+        for (int c = 0; c < 3; ++c) entries.push_back(std::bit_cast<uint32_t>(object.albedo[c]));
+        entries.push_back(object.environmentInCamera ? 1u : 0u);
     }
     const auto listOffset = static_cast<uint32_t>(entries.size());
     const std::vector<uint32_t> list = encodeLightList(in.list);

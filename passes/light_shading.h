@@ -28,6 +28,11 @@
 
 namespace phantom::passes {
 
+struct ShadedObject {
+    glm::vec3 albedo{1.0f};
+    bool environmentInCamera = false;  // LitMesh::environmentInCamera
+};
+
 struct LightShadingInputs {
     graph::ImageRef cameraLinear;
     LitSurfaceImages surfaces;  // depth unused
@@ -35,8 +40,8 @@ struct LightShadingInputs {
     graph::BufferRef cameraState;  // passes/camera_state.h: while virtual content is hidden, the frame is D
     std::vector<ShadingLight> list;
     size_t listCapacity = 0;  // the list buffer's entries (at least the list's): fixed, so culling keeps the graph's structure
-    glm::vec3 objectAmbient{0.0f};
-    std::vector<glm::vec3> objectAlbedos;  // by the object index lit_surfaces stored
+    glm::vec3 objectAmbient{0.0f};  // for the objects without their environment in the camera image
+    std::vector<ShadedObject> objects;  // by the object index lit_surfaces stored
     RealCompositeMode mode;
 };
 

@@ -26,6 +26,10 @@ struct LitMesh {
     uint32_t indexCount = 0;
     glm::mat4 worldFromModel{1.0f};
     glm::vec3 baseColor{1.0f};  // albedo of a virtual object; phantoms ignore it
+    // A virtual object whose environment light (its SH transfer under the probe) is already drawn
+    // into the camera image D: the shading pass adds the virtual lights to D there, instead of
+    // replacing D with baseColor times the constant ambient. Phantoms ignore it.
+    bool environmentInCamera = false;
 };
 
 // lit_surface.vert's push block; the view's clip-from-world comes from the camera state.

@@ -115,7 +115,7 @@ MixedRealityOutputs MixedRealityLighting::add(GraphBuilder& graph, const MixedRe
     shading.lights = frame.lightBuffer;
     shading.cameraState = frame.cameraState;
     shading.objectAmbient = frame.objectAmbient;
-    for (const LitMesh& object : frame.objects) shading.objectAlbedos.push_back(object.baseColor);
+    for (const LitMesh& object : frame.objects) shading.objects.push_back({object.baseColor, object.environmentInCamera});
     shading.mode = frame.mode;
     shading.listCapacity = lightCount;
     const LightShadingOutputs shaded = shading_.add(graph, shading, frame.frame, frame.intermediates);

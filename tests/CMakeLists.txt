@@ -301,7 +301,7 @@ add_executable(phantom_truth_compare_tests truth/truth_compare_test.cpp)
 target_include_directories(phantom_truth_compare_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(phantom_truth_compare_tests PRIVATE phantom_truth GTest::gtest_main nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_compile_definitions(phantom_truth_compare_tests PRIVATE PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
-  PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>" PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
-add_dependencies(phantom_truth_compare_tests phantom-trace phantom-hmd)
+  PHANTOM_HMD_PATH="$<TARGET_FILE:phantom-hmd>" PHANTOM_BAKE_PATH="$<TARGET_FILE:phantom-bake>"
+  PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PHANTOM_SCENES_DIR="${PROJECT_SOURCE_DIR}/apps/phantom-hmd/scenes")
+add_dependencies(phantom_truth_compare_tests phantom-trace phantom-hmd phantom-bake)
 gtest_discover_tests(phantom_truth_compare_tests DISCOVERY_TIMEOUT 60)

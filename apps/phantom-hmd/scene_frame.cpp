@@ -214,8 +214,11 @@ SceneFrameState SceneFrame::withLiveSun(const SceneFrameState& state) const {
     return placed;
 }
 
+// With virtual lights too, a baked object's SH light is drawn on the camera image, and the shading
+// pass adds the lights to it: the truth lights an object by the probe and the lamps alike.
 bool SceneFrame::environmentDrawsOnCamera() const {
-    return !receivers_.empty() || (!objects_.empty() && !lighting_);
+    const bool baked = std::any_of(objects_.begin(), objects_.end(), [](const GpuObject& o) { return o.baked; });
+    return !receivers_.empty() || (!objects_.empty() && !lighting_) || baked;
 }
 
 // The camera image drawn over `target`: decoded by its view as it is sampled, undistorted where asked.
@@ -224,8 +227,8 @@ ImageRef SceneFrame::addRealWorld(GraphBuilder& graph, ImageRef camera, ImageRef
     return (intoOutput ? cameraToOutput_ : background_).add(graph, camera, target);
 }
 
-// Environment lighting: the receivers' phantom shadows on the camera pixels, and (without virtual
-// lights) the SH-lit objects depth-tested against the phantoms.
+// Environment lighting: the receivers' phantom shadows on the camera pixels, and the SH-lit objects
+// depth-tested against the phantoms (with virtual lights, the shading pass adds their light to these).
 ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame, const std::optional<LiveLighting>& live) {
     if (!receivers_.empty() || !objects_.empty()) {
         std::vector<passes::PhantomMesh> phantoms;
@@ -255,7 +258,7 @@ ImageRef SceneFrame::addEnvironment(GraphBuilder& graph, ImageRef frame, const s
             target = receiverShadow_.addDepthTested(graph, target, receiver, lighting, mesh.worldFromModel, cameraStateRef_,
                                                     static_cast<uint32_t>(bands_), "receiver_shadow." + std::to_string(i));
         }
-        for (size_t i = 0; i < objects_.size() && !lighting_; ++i) {
+        for (size_t i = 0; i < objects_.size(); ++i) {
             const GpuObject& o = objects_[i];
             if (!o.baked) continue;
             const std::string name = "object" + std::to_string(i);
@@ -325,6 +328,7 @@ ImageRef SceneFrame::addVirtualLights(GraphBuilder& graph, const SceneFrameState
     for (size_t i = 0; i < objects_.size(); ++i) {
         const GpuObject& o = objects_[i];
         mr.objects.push_back(litMesh(graph, "object" + std::to_string(i), o.mesh, o.albedo));
+        mr.objects.back().environmentInCamera = o.baked;
         if (o.mesh.occluder) {
             mr.occluders.push_back({importStatic(graph, "object" + std::to_string(i) + ".occluder", o.mesh.occluder->buffer(),
                                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT),

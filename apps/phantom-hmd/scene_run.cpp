@@ -205,7 +205,7 @@ void report(const scene::SceneDesc& scene, const SceneAssets& assets, const std:
     for (const SceneObject& o : assets.objects) {
         if (o.bake) {
             std::printf("  object %s: %zu vertices, transfer baked at %u bands%s\n", o.name.c_str(), o.mesh.positions.size(),
-                        o.bake->header.order, assets.lit() ? " (lit by the virtual lights here: the SH is not drawn)" : "");
+                        o.bake->header.order, assets.lit() ? ", lit by the probe and the virtual lights" : "");
         } else {
             std::printf("  object %s: %zu vertices, lit by the virtual lights\n", o.name.c_str(), o.mesh.positions.size());
         }

@@ -3,7 +3,8 @@
 // its shadow-mask bit, and the composite over the linear camera pixel D:
 //   phantom:         S = clamp(sum_i E_i vis_i, 0, 1); brighten C = D + D S, darken/restore
 //                    C = D (F + (1 - F) S)
-//   virtual object:  C = albedo (ambient + sum_i E_i vis_i)
+//   virtual object:  C = albedo (ambient + sum_i E_i vis_i), or C = D + albedo sum_i E_i vis_i
+//                    where the object's environment light (its SH transfer) is drawn into D
 //   nothing:         C = D (brighten), F D (darken/restore)
 //   hidden (the camera state's tracking is lost): C = D everywhere
 // The includer defines WRITE_INTERMEDIATES to also write S (before the clamp, alpha 1 on phantoms)
@@ -23,7 +24,8 @@ layout(set = 0, binding = 3) uniform ViewSampler shadowMask;
 layout(set = 0, binding = 4, std140) uniform GatheredLights {
     Light lights[kMaxShadedLights];
 };
-// Words: per virtual object its albedo (3 floats' bits, one spare word), then the light list.
+// Words: per virtual object its albedo (3 floats' bits) and 1 where its environment light is in
+// D (else 0: the ambient stands for it), then the light list.
 layout(set = 0, binding = 5, std430) readonly buffer LightList {
     uint words[];
 };
@@ -85,7 +87,7 @@ void main() {
     if (kind >= 2u) {
         const uint a = 4u * (kind - 2u);
         const vec3 albedo = uintBitsToFloat(uvec3(words[a], words[a + 1u], words[a + 2u]));
-        const vec3 object = albedo * (push.ambient.rgb + sum);
+        const vec3 object = words[a + 3u] != 0u ? d + albedo * sum : albedo * (push.ambient.rgb + sum);
         outColor = vec4(object, 1.0);
 #ifdef WRITE_INTERMEDIATES
         outObjectColor = vec4(object, 1.0);

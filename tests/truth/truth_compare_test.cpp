@@ -1,7 +1,8 @@
 // phantom-hmd --compare against phantom-trace truth, on lavapipe under validation: the truth of a
 // world with nothing virtual is the captured frame before quantisation, so phantom-hmd's output on
 // it is its input within one 8-bit level and its error is the camera model's alone (quantisation,
-// and the clipping of radiance above white).
+// and the clipping of radiance above white). With something virtual, the virtual content's light
+// is checked against the truth's.
 #include "engine/reference/truth_files.h"
 #include "tests/apps/run_program.h"
 
@@ -94,6 +95,73 @@ TEST(PhantomHmdCompare, WithNothingVirtualTheOutputIsTheCapturedFrameAndItsError
     EXPECT_NEAR(error["frame"]["mae"].get<double>(), cameraMae, levelSteps / double(values)) << error.dump(2);
     EXPECT_NEAR(error["frame"]["psnr_db"].get<double>(), cameraPsnr, 0.5) << error.dump(2);
     EXPECT_GT(error["frame"]["ssim"].get<double>(), 0.9) << error.dump(2);
+}
+
+// Issue 11: with a lamp in the scene, the baked bunny was lit by the lamp alone (the lit path did not
+// draw its SH light), so it came out nearly black where the truth shows it lit by the probe. Here
+// the lamp is dim beside the probe: the bunny's mean radiance must match the truth's over the
+// pixels the truth marks virtual, within what a shadowed order-3 transfer misses (the light
+// bounced off the table, the probe's detail above order 3) and the truth's noise.
+TEST(PhantomHmdCompare, ABakedObjectInALitSceneIsLitByTheProbeAsInTheTruth) {
+    const fs::path dir = freshDirectory("truth-compare-lit-bunny");
+    const json onTable = {{"marker", 0}, {"position", {0, 0, -0.0333}}, {"rotation", {{"axis", {1, 0, 0}}, {"degrees", 90}}}};
+    json table = onTable;
+    table["name"] = "table";
+    table["mesh"] = (kScenes / "table.obj").string();
+    table["albedo"] = {0.5, 0.5, 0.5};
+    json bunny = onTable;
+    bunny["name"] = "bunny";
+    bunny["mesh"] = (kData / "meshes" / "probulator_bunny.obj").string();
+    bunny["bake"] = "bunny.bake";
+    bunny["albedo"] = {0.8, 0.75, 0.7};
+    const json scene = {{"version", 1},
+                        {"camera", {{"calibration", "demo"}}},
+                        {"tracking", {{"decimate", 1}}},
+                        {"markers", {{"tags", {{{"id", 0}, {"size", 0.16}}}}}},
+                        {"phantoms", {table}},
+                        {"probe", {{"file", (kData / "hdr" / "probulator_uffizi.hdr").string()},
+                                   {"rotation", {{"axis", {1, 0, 0}}, {"degrees", 90}}},
+                                   {"intensity", 0.35}}},
+                        {"objects", {bunny}},
+                        {"lights", {{{"name", "lamp"}, {"type", "point"}, {"intensity", 0.002}, {"position", {-0.2, 0.1, 0.35}}}}},
+                        {"truth", {{"camera_path", {{"radius", 0.45}, {"height", 0.35}, {"start_degrees", -90}}}, {"bounces", 1}}}};
+    std::ofstream(dir / "scene.json") << scene.dump(2);
+    const auto bake = runProgram(PHANTOM_BAKE_PATH, (kData / "meshes" / "probulator_bunny.obj").string() +
+                                                        " --out bunny.bake --order 3 --samples 32",
+                                 dir);
+    ASSERT_EQ(bake.exitCode, 0) << bake.output;
+    const auto truth = runProgram(PHANTOM_TRACE_PATH, "truth scene.json --out world --frames 1 --samples 16 --size 160x120", dir);
+    ASSERT_EQ(truth.exitCode, 0) << truth.output;
+    const auto run = runProgram(PHANTOM_HMD_PATH,
+                                "--device llvmpipe --validate --scene scene.json --input world/captured/%04d.png --frames 1 "
+                                "--compare world/truth --stats stats.json --out hmd",
+                                dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+
+    const cv::Mat output = cv::imread((dir / "hmd" / "frame.png").string(), cv::IMREAD_COLOR);
+    const phantom::reference::LinearImage exact = phantom::reference::readLinearExr(dir / "world" / "truth" / "0000.exr");
+    const std::vector<phantom::reference::PixelRegion> regions =
+        phantom::reference::readRegionMask(dir / "world" / "masks" / "0000.png", 160, 120);
+    ASSERT_EQ(output.rows, 120);
+    double rendered = 0, expected = 0;
+    size_t pixels = 0;
+    for (int y = 0; y < output.rows; ++y) {
+        for (int x = 0; x < output.cols; ++x) {
+            const size_t i = size_t(y) * 160 + size_t(x);
+            if (regions[i] != phantom::reference::PixelRegion::Virtual) continue;
+            for (int c = 0; c < 3; ++c) {
+                rendered += linearOf(output.at<cv::Vec3b>(y, x)[2 - c]);
+                expected += exact.rgb[i][c];
+            }
+            ++pixels;
+        }
+    }
+    ASSERT_GT(pixels, 200u) << "the bunny should fill a few hundred pixels of the frame";
+    EXPECT_NEAR(rendered / expected, 1.0, 0.2) << "mean radiance over the bunny: " << rendered / double(3 * pixels)
+                                               << " rendered, " << expected / double(3 * pixels) << " in the truth";
+    std::ifstream in(dir / "stats.json");
+    const json error = json::parse(in).at("error");
+    EXPECT_LT(error["virtual"]["mae"].get<double>(), 0.3 * expected / double(3 * pixels)) << error.dump(2);
 }
 
 TEST(PhantomHmdCompare, AMissingTruthIsNamed) {
