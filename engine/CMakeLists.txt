@@ -104,6 +104,7 @@ if(NOT PHANTOM_CORE_ONLY)
     track/capture.cpp
     track/capture_thread.cpp
     track/demo_camera.cpp
+    track/disparity.cpp
     track/marker_map.cpp
     track/phantom_trace.cpp
     track/pose_filter.cpp
@@ -114,6 +115,7 @@ if(NOT PHANTOM_CORE_ONLY)
     track/storage_text.cpp
     track/stereo_capture.cpp
     track/stereo_chessboard.cpp
+    track/stereo_rectify.cpp
     track/synthetic_tag.cpp
     track/tag_detector.cpp
     track/tag_pose.cpp

@@ -119,9 +119,10 @@ target_compile_definitions(phantom_tracking_tests PRIVATE PHANTOM_TEST_DATA="${C
 gtest_discover_tests(phantom_tracking_tests DISCOVERY_TIMEOUT 60)
 
 # Stereo: the calibration file, the chessboard stereo calibration against OpenCV's stereoCalibrate on
-# OpenCV's left/right set, stereo input and the demo camera's stereo pair against the projection.
+# OpenCV's left/right set, stereo input and the demo camera's stereo pair against the projection,
+# rectification of that set, and disparity on Middlebury's Aloe against its ground truth.
 add_executable(phantom_stereo_tests track/stereo_calibration_test.cpp track/stereo_chessboard_test.cpp
-  track/stereo_capture_test.cpp)
+  track/stereo_capture_test.cpp track/stereo_rectify_test.cpp track/disparity_test.cpp)
 target_link_libraries(phantom_stereo_tests PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_calib3d GTest::gtest_main)
 target_compile_definitions(phantom_stereo_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_stereo_tests DISCOVERY_TIMEOUT 60)
