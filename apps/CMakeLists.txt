@@ -103,6 +103,6 @@ add_executable(phantom-bake
 target_link_libraries(phantom-bake PRIVATE phantom_bake phantom_sh phantom_app_common nlohmann_json::nlohmann_json)
 
 add_executable(phantom-trace phantom-trace/main.cpp phantom-trace/polygon_window.cpp phantom-trace/trace_cli.cpp
-  phantom-trace/truth_command.cpp)
-target_link_libraries(phantom-trace PRIVATE phantom_track phantom_truth phantom_app_common nlohmann_json::nlohmann_json opencv_imgcodecs
-  opencv_calib3d opencv_highgui)
+  phantom-trace/truth_command.cpp phantom-trace/disparity_command.cpp)
+target_link_libraries(phantom-trace PRIVATE phantom_track phantom_truth phantom_app_common phantom_io nlohmann_json::nlohmann_json opencv_imgcodecs
+  opencv_calib3d opencv_highgui OpenEXR::OpenEXR)

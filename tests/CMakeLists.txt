@@ -127,9 +127,10 @@ target_link_libraries(phantom_stereo_tests PRIVATE phantom_track opencv_imgcodec
 target_compile_definitions(phantom_stereo_tests PRIVATE PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(phantom_stereo_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(phantom_trace_cli_tests apps/trace_cli_test.cpp)
+add_executable(phantom_trace_cli_tests apps/trace_cli_test.cpp apps/trace_disparity_test.cpp)
 target_include_directories(phantom_trace_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(phantom_trace_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+target_link_libraries(phantom_trace_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_imgproc
+  OpenEXR::OpenEXR)
 target_compile_definitions(phantom_trace_cli_tests PRIVATE PHANTOM_TRACE_PATH="$<TARGET_FILE:phantom-trace>"
   PHANTOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(phantom_trace_cli_tests phantom-trace)

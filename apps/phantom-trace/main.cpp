@@ -4,7 +4,9 @@
 //              camera pair from left/right pairs, into OpenCV's stereo format (M1 D1 M2 D2 R T)
 //   phantom    a phantom mesh traced as a polygon on the marker's plane
 //   truth      the captured video and the ground truth of a scene's synthetic real world
+//   disparity  the left view's disparity of a rectified stereo pair, as a float EXR
 #include "apps/common/cli.h"
+#include "apps/phantom-trace/disparity_command.h"
 #include "apps/phantom-trace/polygon_window.h"
 #include "apps/phantom-trace/trace_cli.h"
 #include "apps/phantom-trace/truth_command.h"
@@ -93,6 +95,7 @@ int main(int argc, char** argv) {
 
     return apps::runMain(app, argc, argv, [&]() -> int {
         if (cli.truth->parsed()) return apps::runTruth(cli.truthOptions);
+        if (cli.disparity->parsed()) return apps::runDisparity(cli.disparityOptions);
         if (calibrate->parsed()) {
             const auto x = board.find('x');
             track::ChessboardSpec spec{std::stoi(board.substr(0, x)), std::stoi(board.substr(x + 1)), square};

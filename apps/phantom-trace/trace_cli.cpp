@@ -2,6 +2,7 @@
 
 #include "engine/track/phantom_trace.h"
 
+#include <filesystem>
 #include <regex>
 
 namespace phantom::apps {
@@ -80,6 +81,31 @@ void addTraceCli(CLI::App& app, TraceCli& cli) {
             },
             "WxH"));
     truth->add_option("--threads", t.threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
+
+    DisparityOptions& d = cli.disparityOptions;
+    CLI::App* disparity = cli.disparity = app.add_subcommand(
+        "disparity", "the left view's disparity of a rectified pair, pixels, as a float EXR (channel Y, 0 where invalid)");
+    disparity->add_option("--left", d.left, "the rectified left image")->required();
+    disparity->add_option("--right", d.right, "the rectified right image (a left pixel (x, y) matches (x - d, y) here)")->required();
+    disparity->add_option("--max-disparity", d.maxDisparity, "disparities searched: 0..N-1, N a positive multiple of 16")
+        ->required()
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return std::regex_match(text, std::regex(R"(\d{1,4})")) && std::stoi(text) > 0 && std::stoi(text) % 16 == 0
+                           ? ""
+                           : "expected a positive multiple of 16 (up to 9984)";
+            },
+            "N"));
+    disparity->add_option("--matcher", d.matcher, "sgbm: OpenCV's StereoSGBM on the CPU")->check(CLI::IsMember({"sgbm"}));
+    disparity->add_option("--block-size", d.blockSize, "matching block edge, pixels (odd)")->check(CLI::Validator(
+        [](std::string& text) {
+            return std::regex_match(text, std::regex(R"(\d{1,2})")) && std::stoi(text) % 2 == 1 && std::stoi(text) <= 31
+                       ? ""
+                       : "expected an odd number from 1 to 31";
+        },
+        "ODD"));
+    disparity->add_option("--out", d.out, "the disparity image (.exr)")->required()->check(CLI::Validator(
+        [](std::string& text) { return std::filesystem::path(text).extension() == ".exr" ? "" : "expected a .exr file"; }, "FILE.exr"));
 }
 
 }  // namespace phantom::apps

@@ -1,4 +1,4 @@
-// phantom-trace's command line: the detect, calibrate, phantom and truth subcommands and their options,
+// phantom-trace's command line: the detect, calibrate, phantom, truth and disparity subcommands and their options,
 // set up apart from running them, so that the fuzz build (tests/fuzz) parses argv exactly as the
 // program does.
 #pragma once
@@ -35,6 +35,13 @@ struct TruthOptions {
     int threads = 0;  // 0: the hardware's
 };
 
+// phantom-trace disparity: the left view's disparity of a rectified pair.
+struct DisparityOptions {
+    std::string left, right, out, matcher = "sgbm";
+    int maxDisparity = 0;
+    int blockSize = 5;
+};
+
 struct TraceCli {
     std::string image, out, polygon, board = "9x6";
     double tagSize = 0, square = 0.025, subdivide = 0;
@@ -48,6 +55,8 @@ struct TraceCli {
     CLI::App* trace = nullptr;
     TruthOptions truthOptions;
     CLI::App* truth = nullptr;
+    DisparityOptions disparityOptions;
+    CLI::App* disparity = nullptr;
 };
 
 void addTraceCli(CLI::App& app, TraceCli& cli);
