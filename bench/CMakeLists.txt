@@ -14,6 +14,10 @@ target_compile_definitions(phantom_camera_upload_bench PRIVATE PHANTOM_BENCH_DAT
 add_executable(phantom_tracking_bench tracking_bench.cpp)
 target_link_libraries(phantom_tracking_bench PRIVATE phantom_track opencv_imgproc)
 
+add_executable(phantom_disparity_bench disparity_bench.cpp)
+target_link_libraries(phantom_disparity_bench PRIVATE phantom_track opencv_imgcodecs opencv_imgproc opencv_calib3d)
+target_compile_definitions(phantom_disparity_bench PRIVATE PHANTOM_BENCH_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
 add_executable(phantom_sh_study sh_study.cpp svg_plot.cpp)
 target_link_libraries(phantom_sh_study PRIVATE phantom_bake phantom_reference)
 target_compile_definitions(phantom_sh_study PRIVATE PHANTOM_BENCH_DATA="${PROJECT_SOURCE_DIR}/tests/data")

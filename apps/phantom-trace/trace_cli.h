@@ -39,7 +39,7 @@ struct TruthOptions {
 struct DisparityOptions {
     std::string left, right, out, matcher = "sgbm";
     int maxDisparity = 0;
-    int blockSize = 5;
+    int blockSize = 3;
 };
 
 struct TraceCli {

@@ -20,15 +20,17 @@ public:
 
 struct DisparitySettings {
     int maxDisparity = 128;    // numDisparities: a positive multiple of 16; disparities 0..maxDisparity-1
-    int blockSize = 5;         // odd
+    int blockSize = 3;         // odd
     int uniquenessRatio = 10;  // percent
     int leftRightMaxDiff = 1;  // pixels; the left-right check
     int speckleWindow = 100;   // pixels; islands up to this size are removed
     int speckleRange = 2;      // pixels (OpenCV's unit is 16ths; converted)
     int preFilterCap = 63;
     // Mean |d/dx| of the 8-bit grey image over the block below which a pixel is textureless.
-    double textureThreshold = 2.0;
-    int mode = 1;  // cv::StereoSGBM::MODE_*: 0 SGBM (5 paths), 1 HH (8 paths), 2 SGBM_3WAY, 3 HH4
+    double textureThreshold = 1.0;
+    // cv::StereoSGBM::MODE_*: 0 SGBM (5 paths), 1 HH (8 paths), 2 SGBM_3WAY, 3 HH4. 3WAY: on Aloe
+    // within 10% of HH's bad pixels at a seventh of its time (docs/bench/disparity.md).
+    int mode = 2;
 };
 
 // Throws DisparityError for settings OpenCV would refuse or misread.
