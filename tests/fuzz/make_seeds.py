@@ -154,9 +154,9 @@ def radiance_encode(w, h, pixels, rle):
     return head + body
 
 
-def hdr_seeds():
+def uffizi_box_filtered(f):
+    """probulator_uffizi.hdr (256x128) box-filtered by f x f: rows of linear RGB triples."""
     _, w, h, rows = radiance_decode((data / "hdr/probulator_uffizi.hdr").read_bytes())
-    f = 8  # 256x128 -> 32x16, box filtered
     small = []
     for y in range(h // f):
         row = []
@@ -164,12 +164,17 @@ def hdr_seeds():
             acc = [0.0] * 3
             for dy in range(f):
                 for dx in range(f):
-                    v = rgbe_float(rows[y * f + dy][x * f + dx])
-                    acc = [a + b for a, b in zip(acc, v)]
-            row.append(float_rgbe([a / (f * f) for a in acc]))
+                    acc = [a + b for a, b in zip(acc, rgbe_float(rows[y * f + dy][x * f + dx]))]
+            row.append([a / (f * f) for a in acc])
         small.append(row)
-    out("probe_hdr", "uffizi_32x16_rle.hdr", radiance_encode(w // f, h // f, small, True))
-    out("probe_hdr", "uffizi_32x16_flat.hdr", radiance_encode(w // f, h // f, small, False))
+    return w // f, h // f, small
+
+
+def hdr_seeds():
+    w, h, linear = uffizi_box_filtered(8)  # 256x128 -> 32x16
+    small = [[float_rgbe(px) for px in row] for row in linear]
+    out("probe_hdr", "uffizi_32x16_rle.hdr", radiance_encode(w, h, small, True))
+    out("probe_hdr", "uffizi_32x16_flat.hdr", radiance_encode(w, h, small, False))
 
 
 def exr_seeds():
@@ -243,23 +248,12 @@ def cli_seeds():
 
 
 def pfm_seeds():
-    _, w, h, rows = radiance_decode((data / "hdr/probulator_uffizi.hdr").read_bytes())
-    f = 16  # 256x128 -> 16x8, box filtered
-    small = []
-    for y in range(h // f):
-        row = []
-        for x in range(w // f):
-            acc = [0.0] * 3
-            for dy in range(f):
-                for dx in range(f):
-                    acc = [a + b for a, b in zip(acc, rgbe_float(rows[y * f + dy][x * f + dx]))]
-            row.append([a / (f * f) for a in acc])
-        small.append(row)
+    w, h, small = uffizi_box_filtered(16)  # 256x128 -> 16x8
     # PFM stores rows bottom to top; a negative scale means little-endian.
     rgb = b"".join(struct.pack("<3f", *px) for row in reversed(small) for px in row)
-    out("probe_pfm", "uffizi_16x8_rgb_le.pfm", b"PF\n%d %d\n-1.0\n" % (w // f, h // f) + rgb)
+    out("probe_pfm", "uffizi_16x8_rgb_le.pfm", b"PF\n%d %d\n-1.0\n" % (w, h) + rgb)
     grey = b"".join(struct.pack(">f", sum(px) / 3) for row in reversed(small) for px in row)
-    out("probe_pfm", "uffizi_16x8_grey_be.pfm", b"Pf\n%d %d\n1.0\n" % (w // f, h // f) + grey)
+    out("probe_pfm", "uffizi_16x8_grey_be.pfm", b"Pf\n%d %d\n1.0\n" % (w, h) + grey)
 
 
 def stereo_calibration_seeds():
