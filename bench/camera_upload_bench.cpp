@@ -9,6 +9,7 @@
 // its camera matrix scaled to each size: a realistic remap table, not a calibration of that size.
 // Usage: phantom_camera_upload_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
 #include "bench/gpu_bench_main.h"
+#include "bench/median.h"
 #include "engine/track/calibration.h"
 #include "engine/track/undistort_map.h"
 #include "passes/camera_undistort.h"
@@ -23,6 +24,8 @@
 
 namespace {
 
+using phantom::bench::median;
+
 using namespace phantom;
 using namespace phantom::graph;
 
@@ -30,13 +33,6 @@ constexpr int kWarmupFrames = 10;
 constexpr int kMeasuredFrames = 100;
 constexpr uint32_t kFramesInFlight = 2;
 constexpr VkFormat kFrameFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t middle = values.size() / 2;
-    return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
 
 struct Figures {
     double writeMs = 0, submitMs = 0, gpuMs = 0;

@@ -6,6 +6,7 @@
 // CPU in double from the read-back particles and lights of one more frame.
 // Prints markdown.  Usage: phantom_fire_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
 #include "bench/gpu_bench_main.h"
+#include "bench/median.h"
 #include "engine/graph/execute.h"
 #include "engine/reference/fire_reference.h"
 #include "passes/fire_groups.h"
@@ -19,6 +20,8 @@
 
 namespace {
 
+using phantom::bench::median;
+
 using namespace phantom;
 using namespace phantom::graph;
 
@@ -26,13 +29,6 @@ constexpr int kWarmupFrames = 3;
 constexpr int kMeasuredFrames = 20;
 constexpr uint32_t kFramesInFlight = 2;
 constexpr double kFrameSeconds = 1.0 / 60.0;
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t middle = values.size() / 2;
-    return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
 
 passes::FireParams benchFire(uint32_t particles) {
     passes::FireParams fire;

@@ -10,6 +10,7 @@
 // error of the unshadowed lights. Prints markdown.
 // Usage: phantom_lighting_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
 #include "bench/gpu_bench_main.h"
+#include "bench/median.h"
 #include "engine/graph/execute.h"
 #include "engine/reference/light_reference.h"
 #include "engine/scene/shadow_caster.h"
@@ -34,6 +35,8 @@
 
 namespace {
 
+using phantom::bench::median;
+
 using namespace phantom;
 using namespace phantom::graph;
 
@@ -42,13 +45,6 @@ constexpr int kMeasuredFrames = 10;
 constexpr uint32_t kFramesInFlight = 2;
 constexpr VkFormat kDepthStencil = VK_FORMAT_D32_SFLOAT_S8_UINT;
 constexpr VkFormat kFrame = VK_FORMAT_R8G8B8A8_SRGB;
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t middle = values.size() / 2;
-    return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
 
 double srgbEncode(double c) {
     c = std::clamp(c, 0.0, 1.0);

@@ -7,6 +7,7 @@
 // after a measurement (the worst case), next to the documented bound.
 // Prints markdown.  Usage: phantom_live_probe_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
 #include "bench/gpu_bench_main.h"
+#include "bench/median.h"
 #include "engine/graph/execute.h"
 #include "engine/sh/live_placement.h"
 #include "engine/track/camera_projection.h"
@@ -27,6 +28,8 @@
 
 namespace {
 
+using phantom::bench::median;
+
 using namespace phantom;
 using namespace phantom::graph;
 
@@ -35,13 +38,6 @@ constexpr int kMeasuredFrames = 20;
 constexpr uint32_t kFramesInFlight = 2;
 constexpr uint32_t kBands = 3;
 constexpr uint32_t kCameraWidth = 640, kCameraHeight = 480;
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t middle = values.size() / 2;
-    return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
 
 ImportDesc sampledImport() {
     ImportDesc import;

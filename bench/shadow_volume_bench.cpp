@@ -6,6 +6,7 @@
 // Prints markdown.
 // Usage: phantom_shadow_volume_bench [--device NAME_OR_INDEX]   (PHANTOM_VALIDATE=1: under validation)
 #include "bench/gpu_bench_main.h"
+#include "bench/median.h"
 #include "engine/graph/execute.h"
 #include "engine/scene/shadow_caster.h"
 #include "engine/scene/shapes.h"
@@ -26,6 +27,8 @@
 
 namespace {
 
+using phantom::bench::median;
+
 using namespace phantom;
 using namespace phantom::graph;
 
@@ -39,13 +42,6 @@ struct Push {  // positions.vert's block
     glm::mat4 transform;
     glm::vec4 color;
 };
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t middle = values.size() / 2;
-    return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
 
 struct Config {
     int rings = 16, segments = 32;
