@@ -28,6 +28,22 @@ double linearOf(uint8_t level) {
     return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
 }
 
+// Renders dir/scene.json's world with phantom-trace truth (160x120) into dir/world, then runs
+// phantom-hmd on its captured frames under validation with --compare against its truth, writing
+// dir/hmd/frame.png and dir/stats.json.
+void renderTruthAndCompare(const fs::path& dir, int frames, int samples) {
+    const std::string count = std::to_string(frames);
+    const auto truth = runProgram(PHANTOM_TRACE_PATH,
+                                  "truth scene.json --out world --frames " + count + " --samples " + std::to_string(samples) + " --size 160x120",
+                                  dir);
+    ASSERT_EQ(truth.exitCode, 0) << truth.output;
+    const auto run = runProgram(PHANTOM_HMD_PATH,
+                                "--device llvmpipe --validate --scene scene.json --input world/captured/%04d.png --frames " + count +
+                                    " --compare world/truth --stats stats.json --out hmd",
+                                dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+}
+
 TEST(PhantomHmdCompare, WithNothingVirtualTheOutputIsTheCapturedFrameAndItsErrorIsTheCameraModels) {
     const fs::path dir = freshDirectory("truth-compare");
     const json onTable = {{"marker", 0}, {"position", {0, 0, -0.0333}}, {"rotation", {{"axis", {1, 0, 0}}, {"degrees", 90}}}};
@@ -46,13 +62,8 @@ TEST(PhantomHmdCompare, WithNothingVirtualTheOutputIsTheCapturedFrameAndItsError
                         {"truth", {{"camera_path", {{"radius", 0.45}, {"height", 0.35}, {"start_degrees", -90}, {"degrees_per_frame", 5}}},
                                    {"bounces", 1}}}};
     std::ofstream(dir / "scene.json") << scene.dump(2);
-    const auto truth = runProgram(PHANTOM_TRACE_PATH, "truth scene.json --out world --frames 2 --samples 8 --size 160x120", dir);
-    ASSERT_EQ(truth.exitCode, 0) << truth.output;
-    const auto run = runProgram(PHANTOM_HMD_PATH,
-                                "--device llvmpipe --validate --scene scene.json --input world/captured/%04d.png --frames 2 "
-                                "--compare world/truth --stats stats.json --out hmd",
-                                dir);
-    ASSERT_EQ(run.exitCode, 0) << run.output;
+    renderTruthAndCompare(dir, 2, 8);
+    if (HasFatalFailure()) return;
 
     const cv::Mat output = cv::imread((dir / "hmd" / "frame.png").string(), cv::IMREAD_COLOR);
     const cv::Mat captured = cv::imread((dir / "world" / "captured" / "0001.png").string(), cv::IMREAD_COLOR);
@@ -130,13 +141,8 @@ TEST(PhantomHmdCompare, ABakedObjectInALitSceneIsLitByTheProbeAsInTheTruth) {
                                                         " --out bunny.bake --order 3 --samples 32",
                                  dir);
     ASSERT_EQ(bake.exitCode, 0) << bake.output;
-    const auto truth = runProgram(PHANTOM_TRACE_PATH, "truth scene.json --out world --frames 1 --samples 16 --size 160x120", dir);
-    ASSERT_EQ(truth.exitCode, 0) << truth.output;
-    const auto run = runProgram(PHANTOM_HMD_PATH,
-                                "--device llvmpipe --validate --scene scene.json --input world/captured/%04d.png --frames 1 "
-                                "--compare world/truth --stats stats.json --out hmd",
-                                dir);
-    ASSERT_EQ(run.exitCode, 0) << run.output;
+    renderTruthAndCompare(dir, 1, 16);
+    if (HasFatalFailure()) return;
 
     const cv::Mat output = cv::imread((dir / "hmd" / "frame.png").string(), cv::IMREAD_COLOR);
     const phantom::reference::LinearImage exact = phantom::reference::readLinearExr(dir / "world" / "truth" / "0000.exr");
