@@ -5,6 +5,7 @@
 // run stopped by SIGINT leaves a playable video under its name and no temporary, one killed by
 // SIGKILL nothing under the final name.
 #include "tests/apps/run_program.h"
+#include "tests/apps/signalled_program.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -18,10 +19,8 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <fcntl.h>
 #include <fstream>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -171,43 +170,19 @@ TEST(HmdOutput, ExrFramesAreTheLinearOutputInHalfPrecision) {
 // as in hmd_signal_test.cpp) and the video's temporary holds data. Returns the wait status (-1: no
 // exit within 90 s).
 int runVideoAndSignal(const fs::path& dir, int signal) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-        const int log = ::open((dir / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(log, STDOUT_FILENO);
-        dup2(log, STDERR_FILENO);
-        if (chdir(dir.c_str()) != 0) _exit(127);
-        execl(PHANTOM_HMD_PATH, PHANTOM_HMD_PATH, "--device", "llvmpipe", "--size", "64x48", "--frames", "10000000",
-              "--video", "video.mp4", "--stats", "stats.json", "--out", "out", static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = phantom::testing::startInBackground({PHANTOM_HMD_PATH, "--device", "llvmpipe", "--size", "64x48", "--frames",
+                                                           "10000000", "--video", "video.mp4", "--stats", "stats.json", "--out", "out"},
+                                                          dir, dir / "log.txt");
     const auto start = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::steady_clock::now() - start; };
-    auto logged = [&] {
-        std::ifstream in(dir / "log.txt");
-        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    };
-    while (logged().find("device:") == std::string::npos && elapsed() < std::chrono::seconds(60)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+    phantom::testing::waitForText(dir / "log.txt", "device:", start, std::chrono::seconds(60));
     std::this_thread::sleep_for(std::chrono::seconds(4));
     bool encoding = false;
     for (const fs::path& temporary : temporariesIn(dir)) {
         std::error_code error;
         encoding = encoding || fs::file_size(temporary, error) > 0;
     }
-    EXPECT_TRUE(encoding) << "no video temporary with data after the first frames:\n" << logged();
-    kill(pid, signal);
-    int status = 0;
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (elapsed() > std::chrono::seconds(90)) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            return -1;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return status;
+    EXPECT_TRUE(encoding) << "no video temporary with data after the first frames:\n" << phantom::testing::readText(dir / "log.txt");
+    return phantom::testing::signalAndWait(pid, signal, start, std::chrono::seconds(90));
 }
 
 TEST(HmdOutput, SigintLeavesAPlayableVideoUnderItsNameAndNoTemporary) {

@@ -1,6 +1,7 @@
 // SIGINT and SIGTERM stop phantom-hmd at a frame boundary: it exits with 128 + the signal, and the
 // frame and the stats it had rendered are written whole.
 #include "tests/apps/run_program.h"
+#include "tests/apps/signalled_program.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -8,10 +9,8 @@
 
 #include <chrono>
 #include <csignal>
-#include <fcntl.h>
 #include <thread>
 #include <vector>
-#include <unistd.h>
 
 namespace {
 
@@ -22,44 +21,18 @@ constexpr uint32_t kAskedFrames = 10'000'000;  // far more than it renders befor
 // Starts phantom-hmd in `dir` with `extra` arguments, waits until it renders, sends `signal`, and
 // returns the exit status (-1 when it did not end within a minute).
 int runAndSignal(const fs::path& dir, int signal, const std::vector<std::string>& extra) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-        const int out = ::open((dir / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(out, STDOUT_FILENO);
-        dup2(out, STDERR_FILENO);
-        if (chdir(dir.c_str()) != 0) _exit(127);
-        std::vector<std::string> args{PHANTOM_HMD_PATH, "--device", "llvmpipe", "--frames", std::to_string(kAskedFrames),
-                                      "--stats", "stats.json", "--out", "out"};
-        args.insert(args.end(), extra.begin(), extra.end());
-        std::vector<char*> argv;
-        for (std::string& arg : args) argv.push_back(arg.data());
-        argv.push_back(nullptr);
-        execv(PHANTOM_HMD_PATH, argv.data());
-        _exit(127);
-    }
-    // "device:" is printed once the context is up, just before the frame loop.
+    std::vector<std::string> arguments{PHANTOM_HMD_PATH, "--device", "llvmpipe", "--frames", std::to_string(kAskedFrames),
+                                       "--stats", "stats.json", "--out", "out"};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    const pid_t pid = phantom::testing::startInBackground(arguments, dir, dir / "stdout.txt");
     const auto start = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::steady_clock::now() - start; };
-    while (elapsed() < std::chrono::seconds(60)) {
-        std::ifstream in(dir / "stdout.txt");
-        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        if (text.find("device:") != std::string::npos) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+    // "device:" is printed once the context is up, just before the frame loop.
+    phantom::testing::waitForText(dir / "stdout.txt", "device:", start, std::chrono::seconds(60));
     // Time for a first frame after the context is up, even on a loaded 2-core machine (a scene's
     // first frame builds its pipelines); a signal before any frame leaves nothing to write.
     std::this_thread::sleep_for(std::chrono::seconds(4));
-    kill(pid, signal);
-    int status = 0;
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (elapsed() > std::chrono::seconds(90)) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            return -1;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const int status = phantom::testing::signalAndWait(pid, signal, start, std::chrono::seconds(90));
+    return status >= 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // A run of the built-in demo at 64x48, or of `scene` (written into the run's directory) at the
